@@ -1,0 +1,161 @@
+// Times the output of one time directory for a 2D set of N particles (default 1M): the
+// fluid .vtp at each zlib level asked for, the state.h5, and the whole atomic directory
+// write. Prints the median of the repeats in seconds.
+//
+//   benchmarkOutput [-n particles] [-r repeats] [-l levels, e.g. 1,6,9] [-d scratch dir]
+#include "io/StateFile.hpp"
+#include "io/TimeDirectoryWriter.hpp"
+#include "io/VtpWriter.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <functional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+double median(std::vector<double> values)
+{
+    std::sort(values.begin(), values.end());
+    return values[values.size() / 2];
+}
+
+double timeOf(const std::function<void()>& work, int repeats)
+{
+    std::vector<double> seconds;
+    for (int r = 0; r < repeats; ++r) {
+        const auto start = std::chrono::steady_clock::now();
+        work();
+        seconds.push_back(
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    return median(seconds);
+}
+
+// A dam-break-like state: particles on a jittered lattice, smooth fields, so the data
+// compress about as real output does (neither constant nor random bits).
+marea::TimeDirectoryContent makeContent(std::size_t n)
+{
+    const auto side = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
+    const double dx = 1.0 / static_cast<double>(side);
+    std::mt19937_64 random(42);
+    std::uniform_real_distribution<double> jitter(-0.05 * dx, 0.05 * dx);
+
+    marea::StateFileData s;
+    s.dimension = 2;
+    s.time = 0.05;
+    s.deltaT = 1e-5;
+    s.step = 5000;
+    s.dx = dx;
+    s.h = 1.333 * dx;
+    s.position.resize(2 * n);
+    s.velocity.resize(2 * n);
+    s.normal.assign(2 * n, 0.0);
+    s.mass.assign(n, 1000.0 * dx * dx);
+    s.density.resize(n);
+    s.pressure.resize(n);
+    s.kind.assign(n, 0);
+    s.region.assign(n, 0);
+    s.id.resize(n);
+    s.regionNames = {"water"};
+    s.regionKinds = {0};
+    for (std::size_t i = 0; i < n; ++i) {
+        const double x = static_cast<double>(i % side) * dx + jitter(random);
+        const double y = static_cast<double>(i / side) * dx + jitter(random);
+        s.position[2 * i] = x;
+        s.position[2 * i + 1] = y;
+        s.velocity[2 * i] = std::sin(3 * x) * y + jitter(random);
+        s.velocity[2 * i + 1] = -std::cos(2 * y) * x + jitter(random);
+        s.pressure[i] = 9810.0 * (1.0 - y) + 10 * jitter(random) / dx;
+        s.density[i] = 1000.0 * std::pow(1.0 + s.pressure[i] / 69142.857, 1.0 / 7.0);
+        s.id[i] = static_cast<std::int64_t>(i);
+    }
+
+    marea::TimeDirectoryContent content;
+    content.fluid.dimension = 2;
+    content.fluid.positions = s.position;
+    content.fluid.fields = {{"velocity", 2, s.velocity, true},
+                            {"pressure", 1, s.pressure, false},
+                            {"density", 1, s.density, false}};
+    content.fluid.idFields = {{"id", s.id}};
+    content.walls.dimension = 2;
+    content.state = std::move(s);
+    return content;
+}
+
+std::vector<int> parseLevels(const std::string& text)
+{
+    std::vector<int> levels;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) levels.push_back(std::stoi(item));
+    return levels;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    std::size_t n = 1'000'000;
+    int repeats = 3;
+    std::vector<int> levels{1, 6};
+    fs::path scratch = fs::temp_directory_path() / "marea-benchmarkOutput";
+    for (int i = 1; i + 1 < argc; i += 2) {
+        const std::string option = argv[i];
+        const std::string value = argv[i + 1];
+        if (option == "-n") n = std::stoul(value);
+        else if (option == "-r") repeats = std::max(1, std::stoi(value));
+        else if (option == "-l") levels = parseLevels(value);
+        else if (option == "-d") scratch = value;
+        else {
+            std::fprintf(stderr, "unknown option %s\n", option.c_str());
+            return 2;
+        }
+    }
+
+    try {
+        fs::remove_all(scratch);
+        fs::create_directories(scratch);
+        const marea::TimeDirectoryContent content = makeContent(n);
+        std::printf("particles %zu, 2D, median of %d\n", n, repeats);
+
+        for (const int level : levels) {
+            const fs::path file = scratch / ("fluid-" + std::to_string(level) + ".vtp");
+            const double t = timeOf(
+                [&] { marea::writeVtp(file, content.fluid, marea::VtpOptions{level}); }, repeats);
+            std::printf("fluid.vtp  zlib level %d: %8.3f s  %8.1f MB\n", level, t,
+                        static_cast<double>(fs::file_size(file)) / 1e6);
+        }
+        const fs::path state = scratch / "state.h5";
+        const double tState =
+            timeOf([&] { marea::writeStateFile(state, content.state); }, repeats);
+        std::printf("state.h5             : %8.3f s  %8.1f MB\n", tState,
+                    static_cast<double>(fs::file_size(state)) / 1e6);
+        const double tRead = timeOf([&] { (void)marea::readStateFile(state); }, repeats);
+        std::printf("state.h5 read        : %8.3f s\n", tRead);
+
+        const fs::path caseDir = scratch / "case";
+        fs::create_directories(caseDir);
+        marea::TimeDirectoryWriter writer(caseDir, "case");
+        const double tDir =
+            timeOf([&] { writer.write(0.05, "0.05", content); }, repeats);
+        std::printf("time directory (default level %d): %8.3f s\n",
+                    marea::VtpOptions{}.compressionLevel, tDir);
+        fs::remove_all(scratch);
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "benchmarkOutput: %s\n", error.what());
+        return 1;
+    }
+    return 0;
+}

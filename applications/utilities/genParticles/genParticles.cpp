@@ -1,0 +1,86 @@
+// genParticles: reads system/particleDict (and the .geo it names), fills the regions with
+// fluid and wall particles and writes constant/particles.h5, the solver's starting point.
+// Exit status: 0 written, 1 bad input (nothing is written then).
+#include "geometry/ParticleGenerator.hpp"
+#include "io/CommandLine.hpp"
+#include "io/InputError.hpp"
+#include "io/ParticleDict.hpp"
+#include "io/ParticleFile.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void printHeader(const fs::path& caseDir)
+{
+    fmt::print("/*---------------------------------------------------------------------------*\\\n"
+               "  marea {:<10} genParticles: particles from system/particleDict\n"
+               "\\*---------------------------------------------------------------------------*/\n"
+               "Case : {}\n\n",
+               MAREA_VERSION, fs::absolute(caseDir).lexically_normal().string());
+}
+
+void printSummary(const marea::ParticleSettings& settings, const marea::GeneratedParticles& particles)
+{
+    const std::vector<std::size_t> counts = marea::regionCounts(particles);
+    fmt::print("{:<20} {:<6} {:>10}\n", "region", "type", "particles");
+    for (std::size_t i = 0; i < counts.size(); ++i)
+        fmt::print("{:<20} {:<6} {:>10}\n", particles.regionNames[i],
+                   particles.regionKinds[i] == 0 ? "fluid" : "wall", counts[i]);
+    fmt::print("{:<20} {:<6} {:>10}\n\n", "total", "", particles.size());
+    fmt::print("dimension {}, dx = {}, h = {} (hdx {}), wall spacing dp = {}\n", settings.dimension,
+               settings.dx, settings.h(), settings.hdx, 0.5 * settings.dx);
+    fmt::print("domain ({}) to ({})\n", fmt::join(particles.domainMin, " "),
+               fmt::join(particles.domainMax, " "));
+}
+
+// The VTK preview constant/particles.vtp is written here, beside particles.h5, once the
+// VTK writer takes ParticleFileData.
+void writePreview(const fs::path& /*caseDir*/, const marea::GeneratedParticles& /*particles*/) {}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    fs::path caseDir = ".";
+    CLI::App app{"genParticles: fills the regions of system/particleDict with fluid and wall "
+                 "particles and writes constant/particles.h5."};
+    app.add_option("--case", caseDir, "case directory (default: the current one)");
+    app.set_version_flag("--version", MAREA_VERSION);
+    auto arguments = marea::openFoamStyleArguments(argc, argv, {"case", "help", "version"});
+    auto pointers = marea::argumentPointers(arguments);
+    try {
+        app.parse(static_cast<int>(arguments.size()), pointers.data());
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+
+    printHeader(caseDir);
+    try {
+        const auto start = std::chrono::steady_clock::now();
+        const marea::ParticleSettings settings = marea::readParticleDict(caseDir);
+        const double rho0 = marea::readReferenceDensity(caseDir);
+        const marea::GeneratedParticles particles = marea::generateParticles(settings, rho0);
+        const fs::path file = caseDir / "constant" / "particles.h5";
+        marea::writeParticleFile(file, particles);
+        writePreview(caseDir, particles);
+        printSummary(settings, particles);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        fmt::print("Wrote {}\n\nExecutionTime = {:.3f} s\n\nEnd\n", file.string(), seconds);
+    } catch (const marea::InputError& e) {
+        std::cerr << "\n--> marea error: " << e.what() << "\n";
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << "\n--> marea error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,19 @@
+#pragma once
+// Fluid particle positions: a square (cubic) lattice clipped to the region, or the nodes of
+// a gmsh mesh of the region (the seed's way, section 3).
+#include "geometry/Point.hpp"
+
+#include <functional>
+#include <vector>
+
+namespace marea {
+
+// Points bounds.min + (i + 1/2) dx in each direction, kept where inside(point) holds.
+std::vector<Point> latticeFill(const Bounds& bounds, double dx, int dimension,
+                               const std::function<bool(const Point&)>& inside);
+
+// Meshes the current gmsh model with element size dx and returns the nodes of the entities
+// `tags` of `dimension`, boundary nodes included, each once.
+std::vector<Point> meshNodeFill(int dimension, const std::vector<int>& tags, double dx);
+
+} // namespace marea

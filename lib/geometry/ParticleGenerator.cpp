@@ -1,0 +1,242 @@
+#include "geometry/ParticleGenerator.hpp"
+
+#include "geometry/AnalyticShape.hpp"
+#include "geometry/FluidFill.hpp"
+#include "geometry/GmshModel.hpp"
+#include "geometry/GmshSession.hpp"
+#include "geometry/SurfaceOutline.hpp"
+#include "geometry/WallParticles.hpp"
+
+#include <fmt/format.h>
+#include <gmsh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <memory>
+#include <optional>
+
+namespace marea {
+
+namespace {
+
+struct RegionParticles {
+    std::vector<Point> position;
+    std::vector<Point> normal; // empty for fluid
+};
+
+bool needsGmsh(const RegionSettings& r)
+{
+    if (r.shape == RegionShape::group) return true;
+    if (r.kind == ParticleKind::fluid) return r.placement == FluidPlacement::meshNodes;
+    return r.shape != RegionShape::box;
+}
+
+// The gmsh side of generation: the session, the opened .geo model, and one scratch model
+// per built-in shape that needs gmsh, so shapes of different regions never interact.
+class GmshModels {
+public:
+    explicit GmshModels(const ParticleSettings& settings)
+    {
+        if (!settings.geometry) return;
+        try {
+            gmsh::open(settings.geometry->string());
+            gmsh::model::getCurrent(geometryModel_);
+        } catch (const std::string& message) {
+            throw InputError("system/" + settings.geometryName, 0, "", "gmsh cannot read it: " + message,
+                             "open it in the gmsh application to see where it goes wrong");
+        }
+    }
+
+    void useGeometry() const { gmsh::model::setCurrent(geometryModel_); }
+    void useScratch(const std::string& name) const { gmsh::model::add("marea-" + name); }
+    void dropScratch() const { gmsh::model::remove(); }
+
+private:
+    GmshSession session_;
+    std::string geometryModel_;
+};
+
+std::vector<int> boundaryCurves(const std::vector<int>& surfaces)
+{
+    std::vector<int> curves;
+    for (const int s : surfaces) {
+        gmsh::vectorpair out;
+        gmsh::model::getBoundary({{2, s}}, out, false, false, false);
+        for (const auto& [dim, tag] : out)
+            if (dim == 1) curves.push_back(std::abs(tag));
+    }
+    return curves;
+}
+
+std::vector<int> allSurfaces()
+{
+    gmsh::vectorpair entities;
+    gmsh::model::getEntities(entities, 2);
+    std::vector<int> tags;
+    for (const auto& [dim, tag] : entities) tags.push_back(tag);
+    return tags;
+}
+
+RegionParticles fluidParticles(const ParticleSettings& s, const RegionSettings& r,
+                               const GmshModels* gmshModels)
+{
+    const int dim = s.dimension;
+    if (r.placement == FluidPlacement::lattice) {
+        if (r.shape != RegionShape::group) {
+            const AnalyticShape shape(r, dim);
+            return {latticeFill(shape.bounds(), s.dx, dim, [&](const Point& p) { return shape.contains(p); }), {}};
+        }
+        gmshModels->useGeometry();
+        const SurfaceOutline outline(physicalGroupEntities(s, r, 2), s.dx / 16.0);
+        return {latticeFill(outline.bounds(), s.dx, dim, [&](const Point& p) { return outline.contains(p); }), {}};
+    }
+    if (r.shape == RegionShape::group) {
+        gmshModels->useGeometry();
+        return {meshNodeFill(dim, physicalGroupEntities(s, r, dim), s.dx), {}};
+    }
+    gmshModels->useScratch(r.name);
+    RegionParticles out{meshNodeFill(dim, addBuiltInShape(r, dim), s.dx), {}};
+    gmshModels->dropScratch();
+    return out;
+}
+
+RegionParticles wallParticles(const ParticleSettings& s, const RegionSettings& r,
+                              const GmshModels* gmshModels)
+{
+    if (r.shape == RegionShape::box) {
+        WallPoints walls = boxWalls(r, s.dimension, s.dx);
+        return {std::move(walls.position), std::move(walls.normal)};
+    }
+    const auto noSide = [&](int curve) {
+        s.failRegion(r,
+                     fmt::format("wall curve {} has no surface on either side, so the side of the "
+                                 "fluid is unknown",
+                                 curve),
+                     "add a Plane Surface bounded by the wall curves to the geometry file (it "
+                     "needs no physical group)");
+    };
+    std::vector<int> curves, surfaces;
+    if (r.shape == RegionShape::group) {
+        gmshModels->useGeometry();
+        curves = physicalGroupEntities(s, r, 1);
+        surfaces = allSurfaces();
+    } else {
+        gmshModels->useScratch(r.name);
+        surfaces = addBuiltInShape(r, s.dimension);
+        curves = boundaryCurves(surfaces);
+    }
+    const SurfaceOutline outline(surfaces, s.dx / 16.0);
+    WallPoints walls = curveWalls(curves, s.dx, r.layers, [&](const Point& p) { return outline.contains(p); },
+                                  noSide);
+    if (r.shape != RegionShape::group) gmshModels->dropScratch();
+    return {std::move(walls.position), std::move(walls.normal)};
+}
+
+RegionParticles regionParticles(const ParticleSettings& s, const RegionSettings& r,
+                                const GmshModels* gmshModels)
+{
+    try {
+        return r.kind == ParticleKind::fluid ? fluidParticles(s, r, gmshModels)
+                                             : wallParticles(s, r, gmshModels);
+    } catch (const std::string& message) {
+        // gmsh reports its failures as a thrown std::string.
+        s.failRegion(r, "gmsh failed: " + message,
+                     r.shape == RegionShape::group ? "check the geometry file in the gmsh application"
+                                                   : "check the shape's size against dx");
+    }
+}
+
+void append(GeneratedParticles& out, const RegionParticles& particles, std::int32_t regionIndex,
+            ParticleKind kind, double mass)
+{
+    const auto dim = static_cast<std::size_t>(out.dimension);
+    for (std::size_t i = 0; i < particles.position.size(); ++i) {
+        for (std::size_t d = 0; d < dim; ++d) {
+            out.position.push_back(particles.position[i][d]);
+            out.normal.push_back(kind == ParticleKind::wall ? particles.normal[i][d] : 0.0);
+        }
+        out.mass.push_back(mass);
+        out.kind.push_back(static_cast<std::uint8_t>(kind));
+        out.region.push_back(regionIndex);
+        out.id.push_back(static_cast<std::int64_t>(out.id.size()));
+    }
+}
+
+void setDomain(GeneratedParticles& out, const ParticleSettings& s)
+{
+    const auto dim = static_cast<std::size_t>(s.dimension);
+    if (s.domain) {
+        out.domainMin = s.domain->min;
+        out.domainMax = s.domain->max;
+        return;
+    }
+    out.domainMin.assign(dim, std::numeric_limits<double>::infinity());
+    out.domainMax.assign(dim, -std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < out.size(); ++i)
+        for (std::size_t d = 0; d < dim; ++d) {
+            out.domainMin[d] = std::min(out.domainMin[d], out.position[i * dim + d]);
+            out.domainMax[d] = std::max(out.domainMax[d], out.position[i * dim + d]);
+        }
+    // A particle is lost only once it is well clear of everything it started among.
+    for (std::size_t d = 0; d < dim; ++d) {
+        out.domainMin[d] -= 2.0 * s.h();
+        out.domainMax[d] += 2.0 * s.h();
+    }
+}
+
+} // namespace
+
+GeneratedParticles generateParticles(const ParticleSettings& s, double rho0)
+{
+    const bool gmshNeeded = std::any_of(s.regions.begin(), s.regions.end(), needsGmsh);
+    const std::unique_ptr<GmshModels> gmshModels = gmshNeeded ? std::make_unique<GmshModels>(s) : nullptr;
+
+    std::vector<RegionParticles> perRegion;
+    for (const auto& r : s.regions) {
+        perRegion.push_back(regionParticles(s, r, gmshModels.get()));
+        if (perRegion.back().position.empty())
+            s.failRegion(r, fmt::format("region '{}' holds no particle", r.name),
+                         "is it inside the geometry? is dx smaller than the region?");
+    }
+
+    GeneratedParticles out;
+    out.dimension = s.dimension;
+    out.dx = s.dx;
+    out.hdx = s.hdx;
+    out.h = s.h();
+    const double dp = 0.5 * s.dx;
+    for (const ParticleKind kind : {ParticleKind::fluid, ParticleKind::wall})
+        for (std::size_t i = 0; i < s.regions.size(); ++i) {
+            const RegionSettings& r = s.regions[i];
+            if (r.kind != kind) continue;
+            // Seed eq. 34, m = rho dx^d; a wall particle stands for its share dp (dp^2 in
+            // 3-D) of the wall times one fluid spacing.
+            const double mass = kind == ParticleKind::fluid
+                                    ? r.rho.value_or(rho0) * std::pow(s.dx, s.dimension)
+                                    : rho0 * std::pow(dp, s.dimension - 1) * s.dx;
+            append(out, perRegion[i], static_cast<std::int32_t>(i), kind, mass);
+        }
+    for (const auto& r : s.regions) {
+        out.regionNames.push_back(r.name);
+        out.regionKinds.push_back(static_cast<std::uint8_t>(r.kind));
+    }
+    setDomain(out, s);
+    return out;
+}
+
+GeneratedParticles generateParticles(const ParticleSettings& settings,
+                                     const std::filesystem::path& caseDir)
+{
+    return generateParticles(settings, readReferenceDensity(caseDir));
+}
+
+std::vector<std::size_t> regionCounts(const ParticleFileData& particles)
+{
+    std::vector<std::size_t> counts(particles.regionNames.size(), 0);
+    for (const std::int32_t r : particles.region) ++counts[static_cast<std::size_t>(r)];
+    return counts;
+}
+
+} // namespace marea

@@ -1,0 +1,28 @@
+#pragma once
+// Wall particles (seed section 4): rows at spacing dp = dx/2 along the walls, each with a
+// unit normal into the fluid, plus `layers` rows behind the wall at k dx (k = 1..layers).
+#include "geometry/Point.hpp"
+#include "io/ParticleDict.hpp"
+
+#include <functional>
+#include <vector>
+
+namespace marea {
+
+struct WallPoints {
+    std::vector<Point> position;
+    std::vector<Point> normal;
+};
+
+// The sides of a box region chosen in `sides`, each normal pointing into the box; an edge
+// or corner shared by two sides exists once with the normalised sum of their normals.
+WallPoints boxWalls(const RegionSettings& region, int dimension, double dx);
+
+// Along curves of the current gmsh model (2-D). fluidSide(p) tells whether p lies in the
+// model, so the normal is turned toward it; a curve with the model on neither side is
+// reported through fail(curveTag).
+WallPoints curveWalls(const std::vector<int>& curveTags, double dx, int layers,
+                      const std::function<bool(const Point&)>& fluidSide,
+                      const std::function<void(int curveTag)>& fail);
+
+} // namespace marea

@@ -1,0 +1,81 @@
+#include "io/SphSchemes.hpp"
+
+#include "sph/KernelRegistry.hpp"
+
+namespace marea {
+
+namespace {
+
+void readDensity(const Dictionary& d, SchemeSettings& s)
+{
+    d.allowOnly({"equation", "filter"});
+    d.getChoice("equation", {"continuity"}, "continuity");
+    if (auto filter = d.optionalSubDict("filter")) {
+        filter->allowOnly({"type", "every"});
+        s.densityFilter = filter->getChoice("type", {"none", "shepard"}) == "shepard"
+                              ? DensityFilter::shepard
+                              : DensityFilter::none;
+        s.filterEvery = filter->getInteger("every", 30, {1.0, 1e9});
+    }
+}
+
+void readViscosity(const Dictionary& d, SchemeSettings& s)
+{
+    const std::string type = d.getChoice("type", {"none", "morris", "artificial", "morrisArtificial"});
+    const bool artificial = type == "artificial" || type == "morrisArtificial";
+    if (artificial)
+        d.allowOnly({"type", "alpha", "beta"});
+    else
+        d.allowOnly({"type"});
+    s.viscosity = type == "none"         ? ViscosityModel::none
+                  : type == "morris"     ? ViscosityModel::morris
+                  : type == "artificial" ? ViscosityModel::artificial
+                                         : ViscosityModel::morrisArtificial;
+    if (artificial) {
+        s.alpha = d.getNumber("alpha", 0.1, Range::nonNegative());
+        s.beta = d.getNumber("beta", 0.0, Range::nonNegative());
+    }
+}
+
+void readWalls(const Dictionary& d, SchemeSettings& s)
+{
+    d.allowOnly({"type", "repulsiveCoefficient"});
+    const std::string type = d.getChoice("type", {"virtualRepulsive", "virtual", "repulsive"});
+    s.walls = type == "virtualRepulsive" ? WallModel::virtualRepulsive
+              : type == "virtual"        ? WallModel::virtualOnly
+                                         : WallModel::repulsiveOnly;
+    s.repulsiveCoefficient = d.getNumber("repulsiveCoefficient", 0.02, Range::nonNegative());
+}
+
+} // namespace
+
+SchemeSettings parseSphSchemes(const Dictionary& dict)
+{
+    dict.allowOnly({"kernel", "density", "viscosity", "walls", "xsph", "integrator"});
+    SchemeSettings s;
+    if (auto kernel = dict.optionalSubDict("kernel")) {
+        kernel->allowOnly({"type"});
+        s.kernel = kernel->getChoice("type", kernelNames());
+    }
+    if (auto density = dict.optionalSubDict("density")) readDensity(*density, s);
+    if (auto viscosity = dict.optionalSubDict("viscosity")) readViscosity(*viscosity, s);
+    if (auto walls = dict.optionalSubDict("walls")) readWalls(*walls, s);
+    if (auto xsph = dict.optionalSubDict("xsph")) {
+        xsph->allowOnly({"epsilon"});
+        s.xsphEpsilon = xsph->getNumber("epsilon", Range::between(0.0, 1.0));
+    }
+    if (auto integrator = dict.optionalSubDict("integrator")) {
+        integrator->allowOnly({"type"});
+        integrator->getChoice("type", {"predictorCorrector"});
+    }
+    return s;
+}
+
+SchemeSettings readSphSchemes(const std::filesystem::path& caseDir,
+                              const std::vector<Override>& overrides)
+{
+    return parseSphSchemes(
+        Dictionary::fromFile(caseDir / "system" / "sphSchemes", "system/sphSchemes", overrides));
+}
+
+} // namespace marea

@@ -1,0 +1,36 @@
+#pragma once
+// system/sphSchemes: the formulation of a case, chosen once at start (like fvSchemes).
+// The choices reach the pair loop as types (see sph/Formulation.hpp), never as strings.
+#include "io/Dictionary.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace marea {
+
+enum class DensityEquation { continuity };
+enum class DensityFilter { none, shepard };
+enum class ViscosityModel { none, morris, artificial, morrisArtificial };
+enum class WallModel { virtualRepulsive, virtualOnly, repulsiveOnly };
+enum class IntegratorType { predictorCorrector };
+
+struct SchemeSettings {
+    std::string kernel = "cubicSpline";
+    DensityEquation densityEquation = DensityEquation::continuity;
+    DensityFilter densityFilter = DensityFilter::none;
+    int filterEvery = 30; // the seed applies Shepard every 30 steps
+    ViscosityModel viscosity = ViscosityModel::artificial;
+    double alpha = 0.1;   // Monaghan artificial viscosity, linear term
+    double beta = 0.0;    // quadratic term
+    WallModel walls = WallModel::virtualRepulsive;
+    double repulsiveCoefficient = 0.02; // eq. 37: Gamma = coefficient c0^2 / y ...
+    double xsphEpsilon = 0.0;           // eq. 32; 0 switches XSPH off
+    IntegratorType integrator = IntegratorType::predictorCorrector;
+};
+
+SchemeSettings readSphSchemes(const std::filesystem::path& caseDir,
+                              const std::vector<Override>& overrides = {});
+SchemeSettings parseSphSchemes(const Dictionary& dict);
+
+} // namespace marea

@@ -1,0 +1,42 @@
+#pragma once
+// <time>/state.h5: the whole state of a run at one time, in double precision, so that a
+// restart from it continues bit for bit as if the run had not stopped. The .vtp files are
+// for looking at; this file is for continuing.
+//
+// Layout (HDF5, all at the root): attributes format = "marea-state-1", dimension, time,
+// deltaT, step, h, dx; datasets position, velocity, normal (N x dimension), mass, density,
+// pressure, temperature (N; absent when the run has no energy equation), kind (uint8),
+// region (int32), id (int64), regionNames (strings), regionKinds (uint8, one per name).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace marea {
+
+struct StateFileData {
+    int dimension = 2;
+    double time = 0, deltaT = 0, h = 0, dx = 0;
+    std::int64_t step = 0;
+    std::vector<double> position, velocity, normal;           // N * dimension
+    std::vector<double> mass, density, pressure, temperature; // N (temperature may be empty)
+    std::vector<std::uint8_t> kind;
+    std::vector<std::int32_t> region;
+    std::vector<std::int64_t> id;
+    std::vector<std::string> regionNames;
+    std::vector<std::uint8_t> regionKinds;
+
+    std::size_t size() const { return mass.size(); }
+};
+
+inline constexpr const char* stateFileFormat = "marea-state-1";
+
+// Throws std::invalid_argument when the arrays disagree in size (a bug in the caller) and
+// std::runtime_error naming the file when it cannot be written.
+void writeStateFile(const std::filesystem::path& file, const StateFileData& data);
+
+// A missing, foreign, corrupt or truncated file, or arrays that disagree in size, are an
+// InputError naming the file and the dataset (or attribute) at fault.
+StateFileData readStateFile(const std::filesystem::path& file);
+
+} // namespace marea

@@ -1,0 +1,285 @@
+#include "time/Simulation.hpp"
+
+#include "io/TimeName.hpp"
+#include "particles/ParticleSetIO.hpp"
+#include "sph/FluidRates.hpp"
+#include "sph/ShepardFilter.hpp"
+#include "time/RunError.hpp"
+#include "time/WriteSchedule.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <ostream>
+
+namespace marea {
+
+namespace {
+
+AnyViscosity makeViscosity(ViscosityModel m)
+{
+    switch (m) {
+    case ViscosityModel::none: return NoViscosity{};
+    case ViscosityModel::morris: return MorrisViscosity{};
+    case ViscosityModel::artificial: return ArtificialViscosity{};
+    case ViscosityModel::morrisArtificial: return MorrisArtificialViscosity{};
+    }
+    return NoViscosity{};
+}
+
+template <int Dim>
+Vector<Dim> toVector(const std::vector<double>& v)
+{
+    Vector<Dim> out;
+    for (int d = 0; d < Dim; ++d) out[d] = v[static_cast<std::size_t>(d)];
+    return out;
+}
+
+const char* viscosityName(ViscosityModel m)
+{
+    switch (m) {
+    case ViscosityModel::none: return "none (Euler)";
+    case ViscosityModel::morris: return "Morris laminar";
+    case ViscosityModel::artificial: return "artificial (Monaghan)";
+    case ViscosityModel::morrisArtificial: return "Morris laminar + artificial";
+    }
+    return "";
+}
+
+const char* wallName(WallModel w)
+{
+    switch (w) {
+    case WallModel::virtualRepulsive: return "virtual particles + repulsive force";
+    case WallModel::virtualOnly: return "virtual particles";
+    case WallModel::repulsiveOnly: return "repulsive force";
+    }
+    return "";
+}
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start)
+{
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+} // namespace
+
+template <int Dim>
+Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, const DomainBounds& domain,
+                            double startTime, long long startStep, bool freshStart)
+    : setup_(setup), particles_(std::move(particles)), domainMin_(toVector<Dim>(domain.min)),
+      domainMax_(toVector<Dim>(domain.max)), kernel_(makeKernel<Dim>(setup.schemes.kernel, particles_.h)),
+      viscosity_(makeViscosity(setup.schemes.viscosity)), eos_(makeEquationOfState(setup.physics)),
+      cells_(domainMin_, domainMax_, std::visit([](const auto& k) { return k.radius(); }, kernel_)),
+      time_(startTime), step_(startStep), deltaT_(setup.control.deltaT)
+{
+    const auto& s = setup.schemes;
+    const auto& phys = setup.physics;
+    const double h = particles_.h;
+    model_.viscosity = {phys.rho0 * phys.nu, s.alpha, s.beta, phys.c0, h, 0.01 * h * h};
+    model_.repulsive = {s.repulsiveCoefficient * phys.c0 * phys.c0, h, 0.5 * particles_.dx};
+    model_.wallsInSums = s.walls != WallModel::repulsiveOnly;
+    model_.repulsiveWalls = s.walls != WallModel::virtualOnly;
+    model_.xsphEpsilon = s.xsphEpsilon;
+    model_.gravity = toVector<Dim>(setup.gravity);
+    stepInputs_ = {setup.control.maxCo, h, phys.c0,
+                   s.viscosity == ViscosityModel::morris || s.viscosity == ViscosityModel::morrisArtificial ? phys.nu : 0.0,
+                   setup.control.maxDeltaT};
+    rates_.resize(particles_.size());
+    if (freshStart && model_.wallsInSums) initialiseWallDensity();
+    updatePressure();
+}
+
+template <int Dim>
+void Simulation<Dim>::updatePressure()
+{
+    std::visit(
+        [&](const auto& e) {
+            auto& p = particles_;
+            const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for schedule(static)
+            for (std::ptrdiff_t i = 0; i < n; ++i)
+                p.pressure[static_cast<std::size_t>(i)] = e.pressure(p.density[static_cast<std::size_t>(i)]);
+        },
+        eos_);
+}
+
+// Wall particles start with the pressure the fluid next to them has, extrapolated along
+// gravity (Adami, Hu & Adams 2012), so a hydrostatic start begins in balance.
+template <int Dim>
+void Simulation<Dim>::initialiseWallDensity()
+{
+    auto& p = particles_;
+    if (const auto lost = cells_.build(p.position)) checkParticles();
+    const double rho0 = setup_.physics.rho0;
+    std::visit(
+        [&](const auto& kernel, const auto& eos) {
+            const double radius2 = kernel.radius() * kernel.radius();
+            const double restPressure = eos.pressure(rho0);
+            for (std::size_t i = p.fluidCount; i < p.size(); ++i) {
+                double weight = 0.0, pressure = 0.0;
+                cells_.forEachCandidate(p.position[i], [&](std::size_t j) {
+                    if (j >= p.fluidCount) return;
+                    const Vector<Dim> rwf = p.position[i] - p.position[j];
+                    const double r2 = rwf.squaredNorm();
+                    if (r2 >= radius2) return;
+                    const double w = kernel.value(std::sqrt(r2));
+                    weight += w;
+                    pressure += (eos.pressure(p.density[j]) - restPressure + p.density[j] * model_.gravity.dot(rwf)) * w;
+                });
+                const double gauge = weight > 0.0 ? std::max(pressure / weight, 0.0) : 0.0;
+                p.density[i] = eos.gaugeToDensity(gauge);
+            }
+        },
+        kernel_, eos_);
+}
+
+template <int Dim>
+void Simulation<Dim>::checkParticles() const
+{
+    const auto& p = particles_;
+    for (std::size_t i = 0; i < p.fluidCount; ++i) {
+        const bool finite = p.position[i].allFinite() && p.velocity[i].allFinite() && std::isfinite(p.density[i]);
+        bool inside = true;
+        for (int d = 0; d < Dim; ++d)
+            inside = inside && p.position[i][d] >= domainMin_[d] && p.position[i][d] <= domainMax_[d];
+        if (finite && inside) continue;
+        std::string x, v;
+        for (int d = 0; d < Dim; ++d) {
+            x += fmt::format("{}{:.6g}", d ? " " : "", p.position[i][d]);
+            v += fmt::format("{}{:.6g}", d ? " " : "", p.velocity[i][d]);
+        }
+        throw RunError(fmt::format(
+            "particle {} {} at time {:.6g}: position ({}), velocity ({}), density {:.6g}\n"
+            "    hint: {}",
+            p.id[i], finite ? "left the domain" : "has a value that is not finite", time_, x, v, p.density[i],
+            finite ? "check the walls enclose the fluid, or widen 'domain' in system/particleDict"
+                   : "the run became unstable: lower maxCo in system/controlDict, or add artificial viscosity"));
+    }
+}
+
+template <int Dim>
+void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
+{
+    updatePressure();
+    if (cells_.build(particles_.position)) checkParticles();
+    std::visit(
+        [&](const auto& kernel, const auto& viscosity) {
+            using Visc = std::decay_t<decltype(viscosity)>;
+            computeRates<Dim, std::decay_t<decltype(kernel)>, Visc>(particles_, cells_, kernel, model_, rates);
+        },
+        kernel_, viscosity_);
+}
+
+template <int Dim>
+double Simulation<Dim>::maxFluidSpeed() const
+{
+    double speed2 = 0.0;
+    for (std::size_t i = 0; i < particles_.fluidCount; ++i)
+        speed2 = std::max(speed2, particles_.velocity[i].squaredNorm());
+    return std::sqrt(speed2);
+}
+
+template <int Dim>
+void Simulation<Dim>::write(std::ostream& log)
+{
+    const std::string name = timeName(time_, setup_.control.timePrecision);
+    TimeDirectoryContent content{vtpOf(particles_, true), vtpOf(particles_, false),
+                                 stateOf(particles_, time_, deltaT_, step_)};
+    writer_->write(time_, name, content);
+    ++writes_;
+    lastWrittenTime_ = time_;
+    fmt::print(log, "    Writing time {}\n", name);
+    const int keep = setup_.control.purgeWrite;
+    if (keep > 0) {
+        const auto& entries = writer_->collection().entries();
+        while (static_cast<int>(entries.size()) > keep) writer_->remove(entries.front().timeName);
+    }
+}
+
+template <int Dim>
+void Simulation<Dim>::printHeader(std::ostream& log) const
+{
+    const auto& p = particles_;
+    const auto& s = setup_.schemes;
+    fmt::print(log, "Case        : {}\n", std::filesystem::absolute(setup_.caseDir).lexically_normal().string());
+    fmt::print(log, "Threads     : {}\n", omp_get_max_threads());
+    fmt::print(log, "Particles   : {} fluid, {} wall ({} in all), {}D\n", p.fluidCount, p.wallCount(), p.size(), Dim);
+    fmt::print(log, "Spacing     : dx = {:.6g} m, h = {:.6g} m\n", p.dx, p.h);
+    fmt::print(log, "Fluid       : rho0 = {:.6g} kg/m^3, c0 = {:.6g} m/s, nu = {:.6g} m^2/s, EOS {}\n",
+               setup_.physics.rho0, setup_.physics.c0, setup_.physics.nu,
+               setup_.physics.eos == EquationOfStateType::tait ? "Tait" : "linear (Morris)");
+    fmt::print(log, "Formulation : kernel {}, continuity density{}, viscosity {}, walls: {}{}\n", s.kernel,
+               s.densityFilter == DensityFilter::shepard ? fmt::format(" + Shepard every {} steps", s.filterEvery) : "",
+               viscosityName(s.viscosity), wallName(s.walls),
+               s.xsphEpsilon > 0.0 ? fmt::format(", XSPH epsilon {}", s.xsphEpsilon) : "");
+    fmt::print(log, "Integrator  : predictor-corrector, maxCo {}\n\n", setup_.control.maxCo);
+}
+
+template <int Dim>
+RunSummary Simulation<Dim>::run(std::ostream& log)
+{
+    const auto& control = setup_.control;
+    const auto wallStart = Clock::now();
+    printHeader(log);
+    writer_.emplace(setup_.caseDir, setup_.caseName);
+    WriteSchedule schedule(control, time_, 0.0);
+    evaluateRates(rates_);
+
+    fmt::print(log, "Starting time loop\n\n");
+    double lastReport = -1.0;
+    const double span = control.endTime - time_;
+    const double startTime = time_;
+    const bool stopNow = control.stopAt != StopAt::endTime;
+    const double endTolerance = 1e-9 * std::max(span, 1e-300);
+
+    while (!stopNow && time_ < control.endTime - endTolerance) {
+        if (control.adjustTimeStep) {
+            const TimeStepChoice choice = chooseTimeStep(stepInputs_, maxFluidSpeed(), rates_.maxAcceleration);
+            deltaT_ = choice.deltaT;
+            criterion_ = choice.criterion;
+        }
+        double dt = schedule.limit(time_, deltaT_);
+        integrator_.step(particles_, dt, setup_.physics.rho0, rates_,
+                         [&](RateFields<Dim>& r) { evaluateRates(r); });
+        ++step_;
+        time_ += dt;
+        if (std::fabs(time_ - control.endTime) <= endTolerance) time_ = control.endTime;
+        const double nextWrite = schedule.nextWriteTime();
+        if (std::fabs(time_ - nextWrite) <= 1e-9 * control.writeInterval) time_ = nextWrite;
+        if (setup_.schemes.densityFilter == DensityFilter::shepard && step_ % setup_.schemes.filterEvery == 0) {
+            std::visit([&](const auto& k) { applyShepardFilter(particles_, cells_, k, scratch_); }, kernel_);
+        }
+        evaluateRates(rates_);
+        checkParticles();
+
+        const double clock = secondsSince(wallStart);
+        const bool writeNow = schedule.due(time_, step_, clock);
+        if (writeNow || clock - lastReport >= 1.0) {
+            lastReport = clock;
+            const double done = (time_ - startTime) / span;
+            const double left = done > 0.0 ? clock * (1.0 - done) / done : 0.0;
+            fmt::print(log, "Time = {:.6g}  step {}  deltaT = {:.3e} ({})  {:.1f}%  about {:.0f} s left\n", time_,
+                       step_, dt, criterion_, 100.0 * done, left);
+            fmt::print(log, "    ExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", clock, clock);
+        }
+        if (writeNow) write(log);
+        log.flush();
+    }
+    if (control.stopAt != StopAt::noWriteNow && lastWrittenTime_ != time_ && time_ > startTime) write(log);
+    if (control.stopAt == StopAt::writeNow && time_ == startTime) write(log);
+
+    RunSummary summary{time_, step_, writes_, secondsSince(wallStart)};
+    fmt::print(log, "\nExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", summary.wallSeconds, summary.wallSeconds);
+    fmt::print(log, "{} steps, {:.3g} particle-steps/s\n\nEnd\n", step_,
+               static_cast<double>(step_) * static_cast<double>(particles_.size()) / std::max(summary.wallSeconds, 1e-9));
+    return summary;
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+} // namespace marea

@@ -1,0 +1,33 @@
+#pragma once
+// The adaptive time step: the smallest of the acoustic CFL on (c0 + |v|max), the force
+// criterion 0.25 sqrt(h/|a|max) (Monaghan 1992) and the viscous criterion 0.125 h^2/nu
+// (Morris, Fox & Zhu 1997). The log names the criterion that limited the step.
+#include <cmath>
+
+namespace marea {
+
+struct TimeStepChoice {
+    double deltaT;
+    const char* criterion; // "acoustic", "force", "viscous" or "maxDeltaT"
+};
+
+struct TimeStepInputs {
+    double maxCo, h, c0, nu, maxDeltaT;
+};
+
+inline TimeStepChoice chooseTimeStep(const TimeStepInputs& in, double maxSpeed, double maxAcceleration)
+{
+    TimeStepChoice choice{in.maxCo * in.h / (in.c0 + maxSpeed), "acoustic"};
+    if (maxAcceleration > 0.0) {
+        const double force = 0.25 * std::sqrt(in.h / maxAcceleration);
+        if (force < choice.deltaT) choice = {force, "force"};
+    }
+    if (in.nu > 0.0) {
+        const double viscous = 0.125 * in.h * in.h / in.nu;
+        if (viscous < choice.deltaT) choice = {viscous, "viscous"};
+    }
+    if (in.maxDeltaT < choice.deltaT) choice = {in.maxDeltaT, "maxDeltaT"};
+    return choice;
+}
+
+} // namespace marea

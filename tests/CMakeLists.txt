@@ -1,0 +1,16 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One gtest executable per library module, mirroring lib/ (tests/unit/<module>/).
+function(marea_add_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE marea marea_warnings GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(module core io geometry particles neighbours sph time functionObjects)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/unit/${module}/CMakeLists.txt")
+    add_subdirectory(unit/${module})
+  endif()
+endforeach()
+add_subdirectory(integration)

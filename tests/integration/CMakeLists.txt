@@ -1,0 +1,1 @@
+# integration tests: run the applications on cases

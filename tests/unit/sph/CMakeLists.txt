@@ -1,0 +1,4 @@
+marea_add_unit_test(test_kernels test_kernels.cpp)
+marea_add_unit_test(test_equationOfState test_equationOfState.cpp)
+marea_add_unit_test(test_pairForces test_pairForces.cpp)
+marea_add_unit_test(test_repulsiveWall test_repulsiveWall.cpp)

@@ -1,0 +1,154 @@
+// Pair terms of the momentum equation are antisymmetric: on a closed set of fluid
+// particles the total momentum change (gravity aside) is zero to round-off, for every
+// kernel and viscosity.
+#include "neighbours/CellList.hpp"
+#include "sph/EquationOfState.hpp"
+#include "sph/FluidRates.hpp"
+#include "sph/KernelRegistry.hpp"
+#include "sph/ShepardFilter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace marea;
+
+namespace {
+
+template <int Dim>
+ParticleSet<Dim> randomFluid(std::size_t n, double dx, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    ParticleSet<Dim> p;
+    const double side = std::pow(static_cast<double>(n), 1.0 / Dim) * dx;
+    const TaitEquation eos{1000.0, 20.0, 7.0, 0.0};
+    for (std::size_t i = 0; i < n; ++i) {
+        Vector<Dim> x, v;
+        for (int d = 0; d < Dim; ++d) {
+            x[d] = side * unit(rng);
+            v[d] = unit(rng) - 0.5;
+        }
+        p.position.push_back(x);
+        p.velocity.push_back(v);
+        p.normal.push_back(Vector<Dim>::Zero());
+        p.mass.push_back(1000.0 * std::pow(dx, Dim) * (0.9 + 0.2 * unit(rng)));
+        p.density.push_back(1000.0 * (0.98 + 0.04 * unit(rng)));
+        p.pressure.push_back(eos.pressure(p.density.back()));
+        p.id.push_back(static_cast<std::int64_t>(i));
+        p.region.push_back(0);
+    }
+    p.fluidCount = n;
+    p.dx = dx;
+    p.h = 1.333 * dx;
+    return p;
+}
+
+template <int Dim, class Visc>
+void checkMomentum(const std::string& kernelName)
+{
+    auto p = randomFluid<Dim>(Dim == 2 ? 400 : 1000, 0.01, 7);
+    std::visit(
+        [&](const auto& kernel) {
+            const Vector<Dim> lower = Vector<Dim>::Constant(-0.1), upper = Vector<Dim>::Constant(0.5);
+            CellList<Dim> cells(lower, upper, kernel.radius());
+            ASSERT_FALSE(cells.build(p.position));
+            PairModel<Dim> model;
+            model.viscosity = {1.0e-3, 0.1, 0.2, 20.0, p.h, 0.01 * p.h * p.h};
+            model.xsphEpsilon = 0.5;
+            model.gravity = Vector<Dim>::Zero();
+            RateFields<Dim> rates;
+            rates.resize(p.size());
+            computeRates<Dim, std::decay_t<decltype(kernel)>, Visc>(p, cells, kernel, model, rates);
+            Vector<Dim> total = Vector<Dim>::Zero();
+            double scale = 0.0;
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                total += p.mass[i] * rates.acceleration[i];
+                scale += p.mass[i] * rates.acceleration[i].norm();
+            }
+            ASSERT_GT(scale, 0.0);
+            EXPECT_LT(total.norm(), 1e-13 * scale) << "total " << total.transpose();
+        },
+        makeKernel<Dim>(kernelName, p.h));
+}
+
+} // namespace
+
+TEST(PairForces, MomentumConserved2D)
+{
+    for (const auto& k : kernelNames()) {
+        SCOPED_TRACE(k);
+        checkMomentum<2, NoViscosity>(k);
+        checkMomentum<2, MorrisViscosity>(k);
+        checkMomentum<2, ArtificialViscosity>(k);
+        checkMomentum<2, MorrisArtificialViscosity>(k);
+    }
+}
+
+TEST(PairForces, MomentumConserved3D)
+{
+    checkMomentum<3, MorrisArtificialViscosity>("cubicSpline");
+    checkMomentum<3, ArtificialViscosity>("wendlandC2");
+}
+
+TEST(PairForces, UniformStateAtRestHasNoInteriorForce)
+{
+    // A lattice at uniform density and rest: pressure forces cancel on interior particles.
+    const double dx = 0.01;
+    ParticleSet<2> p;
+    for (int a = 0; a < 20; ++a)
+        for (int b = 0; b < 20; ++b) {
+            p.position.emplace_back((a + 0.5) * dx, (b + 0.5) * dx);
+            p.velocity.push_back(Vector<2>::Zero());
+            p.normal.push_back(Vector<2>::Zero());
+            p.mass.push_back(1000.0 * dx * dx);
+            p.density.push_back(1000.0);
+            p.pressure.push_back(100.0);
+            p.id.push_back(static_cast<std::int64_t>(p.id.size()));
+            p.region.push_back(0);
+        }
+    p.fluidCount = p.size();
+    p.dx = dx;
+    p.h = 1.333 * dx;
+    const CubicSpline<2> kernel(p.h);
+    CellList<2> cells(Vector<2>(0, 0), Vector<2>(0.2, 0.2), kernel.radius());
+    ASSERT_FALSE(cells.build(p.position));
+    PairModel<2> model;
+    RateFields<2> rates;
+    rates.resize(p.size());
+    computeRates<2, CubicSpline<2>, NoViscosity>(p, cells, kernel, model, rates);
+    const std::size_t centre = 10 * 20 + 10;
+    EXPECT_LT(rates.acceleration[centre].norm(), 1e-10);
+    EXPECT_NEAR(rates.densityRate[centre], 0.0, 1e-12);
+
+    // Shepard leaves a uniform density unchanged in the interior.
+    std::vector<double> scratch;
+    applyShepardFilter(p, cells, kernel, scratch);
+    EXPECT_NEAR(p.density[centre], 1000.0, 1e-9);
+}
+
+TEST(ShepardFilter, ReducesRandomNoise)
+{
+    auto p = randomFluid<2>(900, 0.01, 3);
+    // Put the particles on a lattice so only the density is noisy.
+    for (int a = 0; a < 30; ++a)
+        for (int b = 0; b < 30; ++b) p.position[static_cast<std::size_t>(a * 30 + b)] = Vector<2>((a + 0.5) * 0.01, (b + 0.5) * 0.01);
+    for (auto& m : p.mass) m = 0.1;
+    auto spread = [&] {
+        double mean = 0.0, var = 0.0;
+        std::vector<std::size_t> interior;
+        for (int a = 5; a < 25; ++a)
+            for (int b = 5; b < 25; ++b) interior.push_back(static_cast<std::size_t>(a * 30 + b));
+        for (auto i : interior) mean += p.density[i];
+        mean /= static_cast<double>(interior.size());
+        for (auto i : interior) var += (p.density[i] - mean) * (p.density[i] - mean);
+        return std::sqrt(var / static_cast<double>(interior.size()));
+    };
+    const double before = spread();
+    const CubicSpline<2> kernel(p.h);
+    CellList<2> cells(Vector<2>(0, 0), Vector<2>(0.3, 0.3), kernel.radius());
+    ASSERT_FALSE(cells.build(p.position));
+    std::vector<double> scratch;
+    applyShepardFilter(p, cells, kernel, scratch);
+    EXPECT_LT(spread(), 0.5 * before);
+}
