@@ -14,8 +14,10 @@ std::vector<Point> latticeFill(const Bounds& bounds, double dx, int dimension,
     std::size_t count[3] = {1, 1, 1};
     for (int d = 0; d < dimension; ++d) {
         const auto i = static_cast<std::size_t>(d);
-        // The last point at (n - 1/2) dx must not pass the max side.
-        count[i] = static_cast<std::size_t>(std::max(0.0, std::floor((bounds.max[i] - bounds.min[i]) / dx + 0.5)));
+        // Whole cells only: each particle stands for a dx cell, and a cell that sticks out
+        // of the bounds would put its particle closer than dx/2 to a wall there. The
+        // tolerance keeps a side that is a whole number of dx (1 / 0.1) whole.
+        count[i] = static_cast<std::size_t>(std::max(0.0, std::floor((bounds.max[i] - bounds.min[i]) / dx + 1e-9)));
     }
     std::vector<Point> points;
     for (std::size_t k = 0; k < count[2]; ++k)

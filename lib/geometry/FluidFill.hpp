@@ -8,7 +8,8 @@
 
 namespace marea {
 
-// Points bounds.min + (i + 1/2) dx in each direction, kept where inside(point) holds.
+// Points bounds.min + (i + 1/2) dx in each direction, i < floor(size / dx), kept where
+// inside(point) holds.
 std::vector<Point> latticeFill(const Bounds& bounds, double dx, int dimension,
                                const std::function<bool(const Point&)>& inside);
 

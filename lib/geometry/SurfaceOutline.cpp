@@ -5,6 +5,7 @@
 #include <gmsh.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 
@@ -29,14 +30,42 @@ SurfaceOutline::SurfaceOutline(const std::vector<int>& surfaceTags, double spaci
                     bounds_.max[d] = std::max(bounds_.max[d], p[d]);
                 }
         }
-        edges_.push_back(std::move(edges));
+        surfaces_.push_back(band(edges));
     }
+}
+
+SurfaceOutline::Bands SurfaceOutline::band(const std::vector<Edge2>& edges)
+{
+    Bands bands;
+    if (edges.empty()) return bands;
+    double lo = edges.front().y0, hi = lo;
+    for (const auto& e : edges) {
+        lo = std::min({lo, e.y0, e.y1});
+        hi = std::max({hi, e.y0, e.y1});
+    }
+    const auto count = static_cast<std::size_t>(std::clamp(std::sqrt(static_cast<double>(edges.size())), 1.0, 4096.0));
+    bands.y0 = lo;
+    bands.height = std::max(hi - lo, 1e-300) / static_cast<double>(count);
+    bands.edges.resize(count);
+    for (const auto& e : edges) {
+        const std::size_t first = bands.index(std::min(e.y0, e.y1));
+        const std::size_t last = bands.index(std::max(e.y0, e.y1));
+        for (std::size_t b = first; b <= last; ++b) bands.edges[b].push_back(e);
+    }
+    return bands;
+}
+
+std::size_t SurfaceOutline::Bands::index(double y) const
+{
+    const double b = std::floor((y - y0) / height);
+    return static_cast<std::size_t>(std::clamp(b, 0.0, static_cast<double>(edges.size() - 1)));
 }
 
 bool SurfaceOutline::contains(const Point& p) const
 {
-    return std::any_of(edges_.begin(), edges_.end(),
-                       [&](const std::vector<Edge2>& edges) { return insideEdges(edges, p[0], p[1]); });
+    return std::any_of(surfaces_.begin(), surfaces_.end(), [&](const Bands& bands) {
+        return !bands.edges.empty() && insideEdges(bands.edges[bands.index(p[1])], p[0], p[1]);
+    });
 }
 
 } // namespace marea

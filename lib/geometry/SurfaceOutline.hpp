@@ -19,7 +19,15 @@ public:
     bool contains(const Point& p) const;
 
 private:
-    std::vector<std::vector<Edge2>> edges_; // one edge set per surface
+    // The edges of one surface, sorted into horizontal bands so that a point is tested
+    // against the few edges its band crosses, not against the whole outline.
+    struct Bands {
+        double y0 = 0, height = 1;
+        std::vector<std::vector<Edge2>> edges;
+        std::size_t index(double y) const;
+    };
+    static Bands band(const std::vector<Edge2>& edges);
+    std::vector<Bands> surfaces_;
     Bounds bounds_;
 };
 

@@ -25,7 +25,7 @@ void printHeader(const fs::path& caseDir)
                "  marea {:<10} genParticles: particles from system/particleDict\n"
                "\\*---------------------------------------------------------------------------*/\n"
                "Case : {}\n\n",
-               MAREA_VERSION, fs::absolute(caseDir).lexically_normal().string());
+               MAREA_VERSION, fs::weakly_canonical(fs::absolute(caseDir)).string());
 }
 
 void printSummary(const marea::ParticleSettings& settings, const marea::GeneratedParticles& particles)

@@ -73,9 +73,8 @@ std::string readText(const fs::path& file)
     return text.str();
 }
 
-void expectRoundTrip(int dim)
+void expectRoundTrip(int dim, std::size_t n = 1000)
 {
-    const std::size_t n = 1000;
     const fs::path dir = freshDir("roundTrip" + std::to_string(dim));
     const fs::path file = dir / "fluid.vtp";
     const marea::VtpContent content = makeContent(dim, n);
@@ -148,6 +147,10 @@ void expectRoundTrip(int dim)
 TEST(VtpWriter, RoundTrip2D) { expectRoundTrip(2); }
 
 TEST(VtpWriter, RoundTrip3D) { expectRoundTrip(3); }
+
+// Large enough that the arrays span several compression blocks and each block is deflated
+// in parallel chunks: the joined stream must still read back exactly.
+TEST(VtpWriter, LargeSetRoundTrips) { expectRoundTrip(2, 400'000); }
 
 TEST(VtpWriter, EmptySetIsAValidFile)
 {

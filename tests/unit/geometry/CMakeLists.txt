@@ -1,0 +1,3 @@
+marea_add_unit_test(test_particleGenerator test_particleGenerator.cpp)
+marea_add_unit_test(test_insideTests test_insideTests.cpp)
+target_link_libraries(test_insideTests PRIVATE gmsh::gmsh)
