@@ -106,7 +106,8 @@ RegionParticles wallParticles(const ParticleSettings& s, const RegionSettings& r
                               const GmshModels* gmshModels)
 {
     if (r.shape == RegionShape::box) {
-        WallPoints walls = boxWalls(r, s.dimension, s.dx);
+        WallPoints walls = r.wallPlacement == WallPlacement::lattice ? boxLatticeWalls(r, s.dimension, s.dx)
+                                                                     : boxWalls(r, s.dimension, s.dx);
         return {std::move(walls.position), std::move(walls.normal)};
     }
     const auto noSide = [&](int curve) {
@@ -128,8 +129,8 @@ RegionParticles wallParticles(const ParticleSettings& s, const RegionSettings& r
         curves = boundaryCurves(surfaces);
     }
     const SurfaceOutline outline(surfaces, s.dx / 16.0);
-    WallPoints walls = curveWalls(curves, s.dx, r.layers, [&](const Point& p) { return outline.contains(p); },
-                                  noSide);
+    WallPoints walls = curveWalls(curves, s.dx, r.layers, r.wallPlacement,
+                                  [&](const Point& p) { return outline.contains(p); }, noSide);
     if (r.shape != RegionShape::group) gmshModels->dropScratch();
     return {std::move(walls.position), std::move(walls.normal)};
 }
@@ -213,9 +214,9 @@ GeneratedParticles generateParticles(const ParticleSettings& s, double rho0)
             if (r.kind != kind) continue;
             // Seed eq. 34, m = rho dx^d; a wall particle stands for its share dp (dp^2 in
             // 3-D) of the wall times one fluid spacing.
-            const double mass = kind == ParticleKind::fluid
-                                    ? r.rho.value_or(rho0) * std::pow(s.dx, s.dimension)
-                                    : rho0 * std::pow(dp, s.dimension - 1) * s.dx;
+            const bool onLattice = kind == ParticleKind::fluid || r.wallPlacement == WallPlacement::lattice;
+            const double mass = onLattice ? r.rho.value_or(rho0) * std::pow(s.dx, s.dimension)
+                                          : rho0 * std::pow(dp, s.dimension - 1) * s.dx;
             append(out, perRegion[i], static_cast<std::int32_t>(i), kind, mass);
         }
     for (const auto& r : s.regions) {

@@ -3,6 +3,8 @@
 #include "geometry/CurveSampling.hpp"
 #include "geometry/PointMerger.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace marea {
@@ -62,11 +64,46 @@ WallPoints boxWalls(const RegionSettings& region, int dimension, double dx)
     return collect(merger);
 }
 
-WallPoints curveWalls(const std::vector<int>& curveTags, double dx, int layers,
+WallPoints boxLatticeWalls(const RegionSettings& region, int dimension, double dx)
+{
+    const auto dim = static_cast<std::size_t>(dimension);
+    Point lo{0, 0, 0}, hi{0, 0, 0};
+    std::array<long, 3> first{0, 0, 0}, last{0, 0, 0};
+    for (std::size_t a = 0; a < dim; ++a) {
+        const long inside = std::max(1L, std::lround((region.max[a] - region.min[a]) / dx));
+        first[a] = region.sides[2 * a] ? -region.layers : 0;
+        last[a] = inside - 1 + (region.sides[2 * a + 1] ? region.layers : 0);
+        lo[a] = region.min[a];
+        hi[a] = region.max[a];
+    }
+    WallPoints out;
+    std::array<long, 3> i{0, 0, 0};
+    for (i[2] = first[2]; i[2] <= last[2]; ++i[2])
+        for (i[1] = first[1]; i[1] <= last[1]; ++i[1])
+            for (i[0] = first[0]; i[0] <= last[0]; ++i[0]) {
+                Point p{0, 0, 0}, nearest{0, 0, 0};
+                bool outside = false;
+                for (std::size_t a = 0; a < dim; ++a) {
+                    p[a] = lo[a] + (static_cast<double>(i[a]) + 0.5) * dx;
+                    nearest[a] = std::clamp(p[a], lo[a], hi[a]);
+                    outside = outside || p[a] < lo[a] || p[a] > hi[a];
+                }
+                if (!outside) continue;
+                const Point towardBox = nearest - p;
+                out.position.push_back(p);
+                const double length = std::sqrt(towardBox[0] * towardBox[0] + towardBox[1] * towardBox[1] +
+                                                towardBox[2] * towardBox[2]);
+                out.normal.push_back((1.0 / length) * towardBox);
+            }
+    return out;
+}
+
+WallPoints curveWalls(const std::vector<int>& curveTags, double dx, int layers, WallPlacement placement,
                       const std::function<bool(const Point&)>& fluidSide,
                       const std::function<void(int curveTag)>& fail)
 {
-    const double dp = 0.5 * dx;
+    const bool lattice = placement == WallPlacement::lattice;
+    const double dp = lattice ? dx : 0.5 * dx;
     PointMerger merger(1e-6 * dx);
     for (const int tag : curveTags) {
         const ArcSamples samples = resampleByArcLength(curvePolyline(tag, dp / 8.0), dp);
@@ -89,10 +126,11 @@ WallPoints curveWalls(const std::vector<int>& curveTags, double dx, int layers,
         }
     }
     WallPoints first = collect(merger);
-    WallPoints out = first;
+    WallPoints out = lattice ? WallPoints{} : first;
     for (int k = 1; k <= layers; ++k)
         for (std::size_t i = 0; i < first.position.size(); ++i) {
-            out.position.push_back(first.position[i] - (k * dx) * first.normal[i]);
+            const double depth = lattice ? (k - 0.5) * dx : k * dx;
+            out.position.push_back(first.position[i] - depth * first.normal[i]);
             out.normal.push_back(first.normal[i]);
         }
     return out;

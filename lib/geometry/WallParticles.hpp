@@ -18,10 +18,17 @@ struct WallPoints {
 // or corner shared by two sides exists once with the normalised sum of their normals.
 WallPoints boxWalls(const RegionSettings& region, int dimension, double dx);
 
+// `layers` rows of the fluid's lattice (cell centres aligned with the box) outside the box,
+// behind the sides chosen in `sides`, corners included; each normal points to the nearest
+// point of the box.
+WallPoints boxLatticeWalls(const RegionSettings& region, int dimension, double dx);
+
 // Along curves of the current gmsh model (2-D). fluidSide(p) tells whether p lies in the
 // model, so the normal is turned toward it; a curve with the model on neither side is
 // reported through fail(curveTag).
-WallPoints curveWalls(const std::vector<int>& curveTags, double dx, int layers,
+// placement surface: on the wall at dx/2, plus rows at k dx behind; placement lattice: rows
+// at (k - 1/2) dx behind the wall, spaced dx along it.
+WallPoints curveWalls(const std::vector<int>& curveTags, double dx, int layers, WallPlacement placement,
                       const std::function<bool(const Point&)>& fluidSide,
                       const std::function<void(int curveTag)>& fail);
 

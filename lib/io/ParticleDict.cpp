@@ -176,8 +176,11 @@ RegionSettings readRegion(const Dictionary& regions, const std::string& name,
                       "inside test for volumes",
                       "use 'placement: meshNodes', or a built-in 'shape: box' or 'shape: sphere'");
     } else {
-        valid.push_back("layers");
-        region.layers = dict.getInteger("layers", 0, Range::nonNegative());
+        valid.insert(valid.end(), {"layers", "placement"});
+        const std::string placement = dict.getChoice("placement", {"surface", "lattice"}, "surface");
+        region.wallPlacement = placement == "surface" ? WallPlacement::surface : WallPlacement::lattice;
+        const bool lattice = region.wallPlacement == WallPlacement::lattice;
+        region.layers = dict.getInteger("layers", lattice ? 3 : 0, lattice ? Range{1.0, 1e6} : Range::nonNegative());
         if (region.shape == RegionShape::box) {
             valid.push_back("sides");
             region.sides = readSides(dict, dim);

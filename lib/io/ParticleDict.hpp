@@ -15,6 +15,10 @@ namespace marea {
 
 enum class RegionShape { box, circle, sphere, polygon, group };
 enum class FluidPlacement { lattice, meshNodes };
+// surface: the seed's virtual particles on the wall itself at dx/2, plus `layers` rows behind
+// at k dx; lattice: `layers` rows of the fluid's lattice behind the wall, at (k - 1/2) dx, as
+// the generalised wall (Adami et al. 2012) and dynamic boundaries need.
+enum class WallPlacement { surface, lattice };
 
 // Box sides in the order left, right (x), bottom, top (y), back, front (z):
 // side index = 2 * axis + (1 for the max face).
@@ -33,7 +37,8 @@ struct RegionSettings {
     FluidPlacement placement = FluidPlacement::lattice;
     std::optional<double> rho;                  // fluid; rho0 of physicalProperties when unset
     std::array<bool, 6> sides{true, true, true, true, true, true}; // box walls, by BoxSide
-    int layers = 0;                             // wall rows behind the first one
+    WallPlacement wallPlacement = WallPlacement::surface;
+    int layers = 0;                             // wall rows behind the wall (see WallPlacement)
     int line = 0;                               // of the region in particleDict, for messages
 
     bool hasSide(BoxSide side) const { return sides[static_cast<std::size_t>(side)]; }

@@ -40,10 +40,11 @@ void readViscosity(const Dictionary& d, SchemeSettings& s)
 void readWalls(const Dictionary& d, SchemeSettings& s)
 {
     d.allowOnly({"type", "repulsiveCoefficient"});
-    const std::string type = d.getChoice("type", {"virtualRepulsive", "virtual", "repulsive"});
+    const std::string type = d.getChoice("type", {"virtualRepulsive", "virtual", "repulsive", "adami"});
     s.walls = type == "virtualRepulsive" ? WallModel::virtualRepulsive
               : type == "virtual"        ? WallModel::virtualOnly
-                                         : WallModel::repulsiveOnly;
+              : type == "repulsive"      ? WallModel::repulsiveOnly
+                                         : WallModel::adami;
     s.repulsiveCoefficient = d.getNumber("repulsiveCoefficient", 0.02, Range::nonNegative());
 }
 

@@ -12,7 +12,7 @@ namespace marea {
 enum class DensityEquation { continuity };
 enum class DensityFilter { none, shepard };
 enum class ViscosityModel { none, morris, artificial, morrisArtificial };
-enum class WallModel { virtualRepulsive, virtualOnly, repulsiveOnly };
+enum class WallModel { virtualRepulsive, virtualOnly, repulsiveOnly, adami };
 enum class IntegratorType { predictorCorrector };
 
 struct SchemeSettings {

@@ -38,9 +38,9 @@ namespace {
 // compressor="vtkZLibDataCompressor", which is what readers must instantiate.
 class ParallelZLibCompressor : public vtkZLibDataCompressor {
 public:
-    static ParallelZLibCompressor* New()
+    static ParallelZLibCompressor *New()
     {
-        auto* compressor = new ParallelZLibCompressor;
+        auto *compressor = new ParallelZLibCompressor;
         compressor->InitializeObjectBase();
         return compressor;
     }
@@ -56,7 +56,7 @@ public:
     }
 
 protected:
-    size_t CompressBuffer(unsigned char const* in, size_t size, unsigned char* out,
+    size_t CompressBuffer(unsigned char const *in, size_t size, unsigned char *out,
                           size_t space) override
     {
         const std::size_t chunks = (size + chunkSize - 1) / chunkSize;
@@ -70,18 +70,19 @@ protected:
 #pragma omp parallel reduction(&& : ok)
         {
             z_stream stream{};
-            ok = deflateInit2(&stream, level, Z_DEFLATED, -MAX_WBITS, 8, Z_DEFAULT_STRATEGY) ==
-                 Z_OK;
+            ok =
+                deflateInit2(&stream, level, Z_DEFLATED, -MAX_WBITS, 8, Z_DEFAULT_STRATEGY) == Z_OK;
 #pragma omp for schedule(dynamic)
             for (std::size_t c = 0; c < chunks; ++c) {
-                if (!ok) continue;
+                if (!ok)
+                    continue;
                 const std::size_t begin = c * chunkSize;
                 const std::size_t length = std::min(chunkSize, size - begin);
                 const bool last = c + 1 == chunks;
-                std::vector<unsigned char>& piece = pieces[c];
+                std::vector<unsigned char> &piece = pieces[c];
                 piece.resize(compressBound(static_cast<uLong>(length)) + 16);
                 deflateReset(&stream);
-                stream.next_in = const_cast<Bytef*>(in + begin); // zlib does not write it
+                stream.next_in = const_cast<Bytef *>(in + begin); // zlib does not write it
                 stream.avail_in = static_cast<uInt>(length);
                 stream.next_out = piece.data();
                 stream.avail_out = static_cast<uInt>(piece.size());
@@ -89,27 +90,31 @@ protected:
                 ok = stream.avail_out > 0 &&
                      (last ? result == Z_STREAM_END : result == Z_OK && stream.avail_in == 0);
                 piece.resize(piece.size() - stream.avail_out);
-                checksums[c] = adler32(adler32(0, nullptr, 0), in + begin,
-                                       static_cast<uInt>(length));
+                checksums[c] =
+                    adler32(adler32(0, nullptr, 0), in + begin, static_cast<uInt>(length));
             }
             deflateEnd(&stream);
         }
-        if (!ok) return 0;
+        if (!ok)
+            return 0;
 
         // The zlib header names the level class only as a hint to readers.
         const unsigned char flags = level == 1 ? 0x01 : level < 6 ? 0x5E : level == 6 ? 0x9C : 0xDA;
         std::size_t used = 0;
-        auto put = [&](const unsigned char* data, std::size_t length) {
-            if (used + length > space) return false;
+        auto put = [&](const unsigned char *data, std::size_t length) {
+            if (used + length > space)
+                return false;
             std::memcpy(out + used, data, length);
             used += length;
             return true;
         };
         const unsigned char header[2] = {0x78, flags};
-        if (!put(header, 2)) return 0;
+        if (!put(header, 2))
+            return 0;
         uLong checksum = checksums[0];
         for (std::size_t c = 0; c < chunks; ++c) {
-            if (!put(pieces[c].data(), pieces[c].size())) return 0;
+            if (!put(pieces[c].data(), pieces[c].size()))
+                return 0;
             if (c > 0) {
                 const std::size_t length = std::min(chunkSize, size - c * chunkSize);
                 checksum = adler32_combine(checksum, checksums[c], static_cast<z_off_t>(length));
@@ -118,7 +123,8 @@ protected:
         const unsigned char trailer[4] = {
             static_cast<unsigned char>(checksum >> 24), static_cast<unsigned char>(checksum >> 16),
             static_cast<unsigned char>(checksum >> 8), static_cast<unsigned char>(checksum)};
-        if (!put(trailer, 4)) return 0;
+        if (!put(trailer, 4))
+            return 0;
         return used;
     }
 
@@ -128,20 +134,20 @@ private:
 
 // Copies N tuples of `from` components into N tuples of `to` components, zero-padding,
 // straight into VTK's buffer: no per-point virtual SetTuple calls.
-vtkNew<vtkDoubleArray> makeDoubleArray(const std::vector<double>& values, std::size_t n,
-                                       int from, int to)
+vtkNew<vtkDoubleArray> makeDoubleArray(const std::vector<double> &values, std::size_t n, int from,
+                                       int to)
 {
     vtkNew<vtkDoubleArray> array;
     array->SetNumberOfComponents(to);
     array->SetNumberOfTuples(static_cast<vtkIdType>(n));
-    double* out = array->WritePointer(0, static_cast<vtkIdType>(n) * to);
+    double *out = array->WritePointer(0, static_cast<vtkIdType>(n) * to);
     if (from == to) {
         std::copy(values.begin(), values.end(), out);
         return array;
     }
     for (std::size_t i = 0; i < n; ++i) {
-        const double* in = values.data() + i * static_cast<std::size_t>(from);
-        double* tuple = out + i * static_cast<std::size_t>(to);
+        const double *in = values.data() + i * static_cast<std::size_t>(from);
+        double *tuple = out + i * static_cast<std::size_t>(to);
         std::copy(in, in + from, tuple);
         std::fill(tuple + from, tuple + to, 0.0);
     }
@@ -149,24 +155,23 @@ vtkNew<vtkDoubleArray> makeDoubleArray(const std::vector<double>& values, std::s
 }
 
 // One VTK_VERTEX per point. 32-bit offsets where they fit: half the bytes to compress.
-template <typename IntArray>
-vtkNew<vtkCellArray> makeVertices(std::size_t n)
+template <typename IntArray> vtkNew<vtkCellArray> makeVertices(std::size_t n)
 {
     using Int = typename IntArray::ValueType;
     vtkNew<IntArray> offsets;
     offsets->SetNumberOfTuples(static_cast<vtkIdType>(n + 1));
-    Int* o = offsets->WritePointer(0, static_cast<vtkIdType>(n + 1));
+    Int *o = offsets->WritePointer(0, static_cast<vtkIdType>(n + 1));
     std::iota(o, o + n + 1, Int{0});
     vtkNew<IntArray> connectivity;
     connectivity->SetNumberOfTuples(static_cast<vtkIdType>(n));
-    Int* c = connectivity->WritePointer(0, static_cast<vtkIdType>(n));
+    Int *c = connectivity->WritePointer(0, static_cast<vtkIdType>(n));
     std::iota(c, c + n, Int{0});
     vtkNew<vtkCellArray> cells;
     cells->SetData(offsets, connectivity);
     return cells;
 }
 
-void checkContent(const VtpContent& content)
+void checkContent(const VtpContent &content)
 {
     const int dim = content.dimension;
     if (dim < 1 || dim > 3) {
@@ -180,17 +185,17 @@ void checkContent(const VtpContent& content)
     }
     const std::size_t n = content.size();
     std::set<std::string> names;
-    auto checkName = [&names](const std::string& name) {
-        if (name.empty()) throw std::invalid_argument("writeVtp: a field has no name");
+    auto checkName = [&names](const std::string &name) {
+        if (name.empty())
+            throw std::invalid_argument("writeVtp: a field has no name");
         if (!names.insert(name).second) {
             throw std::invalid_argument("writeVtp: two fields are named '" + name + "'");
         }
     };
-    for (const PointField& field : content.fields) {
+    for (const PointField &field : content.fields) {
         checkName(field.name);
         if (field.components < 1) {
-            throw std::invalid_argument("writeVtp: field '" + field.name +
-                                        "' has no components");
+            throw std::invalid_argument("writeVtp: field '" + field.name + "' has no components");
         }
         if (field.isVector && field.components != dim) {
             throw std::invalid_argument("writeVtp: vector field '" + field.name + "' has " +
@@ -203,7 +208,7 @@ void checkContent(const VtpContent& content)
                                         std::to_string(n) + " points");
         }
     }
-    for (const PointIdField& field : content.idFields) {
+    for (const PointIdField &field : content.idFields) {
         checkName(field.name);
         if (field.values.size() != n) {
             throw std::invalid_argument("writeVtp: field '" + field.name + "' holds " +
@@ -215,33 +220,43 @@ void checkContent(const VtpContent& content)
 
 // VTK reports failures through its output window (stderr) unless someone observes the
 // event; observing keeps the solver's log clean and lets the message reach the exception.
-void keepMessage(vtkObject*, unsigned long, void* clientData, void* callData)
+void keepMessage(vtkObject *, unsigned long, void *clientData, void *callData)
 {
-    auto* message = static_cast<std::string*>(clientData);
-    if (callData != nullptr && message->empty()) *message = static_cast<const char*>(callData);
+    auto *message = static_cast<std::string *>(clientData);
+    if (callData != nullptr && message->empty())
+        *message = static_cast<const char *>(callData);
 }
 
-std::string describeFailure(unsigned long errorCode, const std::string& vtkMessage)
+std::string describeFailure(unsigned long errorCode, const std::string &vtkMessage)
 {
     std::string reason;
     switch (errorCode) {
-    case vtkErrorCode::OutOfDiskSpaceError: reason = "no space left on device"; break;
-    case vtkErrorCode::CannotOpenFileError: reason = "cannot open the file"; break;
-    case vtkErrorCode::NoFileNameError: reason = "no file name"; break;
-    default: reason = vtkErrorCode::GetStringFromErrorCode(errorCode); break;
+    case vtkErrorCode::OutOfDiskSpaceError:
+        reason = "no space left on device";
+        break;
+    case vtkErrorCode::CannotOpenFileError:
+        reason = "cannot open the file";
+        break;
+    case vtkErrorCode::NoFileNameError:
+        reason = "no file name";
+        break;
+    default:
+        reason = vtkErrorCode::GetStringFromErrorCode(errorCode);
+        break;
     }
     std::string message = vtkMessage;
     while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) {
         message.pop_back();
     }
-    if (!message.empty()) reason += " (" + message + ")";
+    if (!message.empty())
+        reason += " (" + message + ")";
     return reason;
 }
 
 } // namespace
 
-void writeVtp(const std::filesystem::path& file, const VtpContent& content,
-              const VtpOptions& options)
+void writeVtp(const std::filesystem::path &file, const VtpContent &content,
+              const VtpOptions &options)
 {
     checkContent(content);
     const std::size_t n = content.size();
@@ -255,14 +270,14 @@ void writeVtp(const std::filesystem::path& file, const VtpContent& content,
     poly->SetVerts(narrowIds ? makeVertices<vtkTypeInt32Array>(n)
                              : makeVertices<vtkTypeInt64Array>(n));
 
-    vtkPointData* pointData = poly->GetPointData();
-    for (const PointField& field : content.fields) {
+    vtkPointData *pointData = poly->GetPointData();
+    for (const PointField &field : content.fields) {
         const int components = field.isVector ? 3 : field.components;
         auto array = makeDoubleArray(field.values, n, field.components, components);
         array->SetName(field.name.c_str());
         pointData->AddArray(array);
     }
-    for (const PointIdField& field : content.idFields) {
+    for (const PointIdField &field : content.idFields) {
         vtkNew<vtkTypeInt64Array> array;
         array->SetName(field.name.c_str());
         array->SetNumberOfTuples(static_cast<vtkIdType>(n));
@@ -273,7 +288,7 @@ void writeVtp(const std::filesystem::path& file, const VtpContent& content,
 
     const std::string name = file.string();
     // VTK only says "cannot open"; the operating system says why (read-only, no folder).
-    if (std::FILE* probe = std::fopen(name.c_str(), "wb")) {
+    if (std::FILE *probe = std::fopen(name.c_str(), "wb")) {
         std::fclose(probe);
     } else {
         throw std::runtime_error("cannot write " + name + ": " + std::strerror(errno));
@@ -297,7 +312,8 @@ void writeVtp(const std::filesystem::path& file, const VtpContent& content,
     writer->SetBlockSize(ParallelZLibCompressor::blockSize);
     // 64-bit block headers: a large 3-D set passes 4 GiB of raw data.
     writer->SetHeaderTypeToUInt64();
-    if (narrowIds) writer->SetIdTypeToInt32();
+    if (narrowIds)
+        writer->SetIdTypeToInt32();
     if (writer->Write() != 1 || writer->GetErrorCode() != vtkErrorCode::NoError) {
         throw std::runtime_error("cannot write " + name + ": " +
                                  describeFailure(writer->GetErrorCode(), vtkMessage));

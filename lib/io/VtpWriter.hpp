@@ -45,7 +45,7 @@ struct VtpOptions {
 // Throws std::invalid_argument when the content is inconsistent (a field of the wrong size:
 // a bug in the caller) and std::runtime_error naming the file and the reason when the file
 // cannot be written (missing or read-only folder, disk full).
-void writeVtp(const std::filesystem::path& file, const VtpContent& content,
-              const VtpOptions& options = {});
+void writeVtp(const std::filesystem::path &file, const VtpContent &content,
+              const VtpOptions &options = {});
 
 } // namespace marea

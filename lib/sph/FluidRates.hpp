@@ -16,9 +16,12 @@
 
 namespace marea {
 
+// wallViscousVelocity: the velocity each wall particle shows in the viscous term (its own,
+// or the no-slip mirror of the generalised wall), indexed from the first wall particle.
 template <int Dim, class Kernel, class Visc>
 void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel,
-                  const PairModel<Dim>& model, RateFields<Dim>& out)
+                  const PairModel<Dim>& model, const std::vector<Vector<Dim>>& wallViscousVelocity,
+                  RateFields<Dim>& out)
 {
     const double radius2 = kernel.radius() * kernel.radius();
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
@@ -48,8 +51,13 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
                 const Vector<Dim> vij = vi - p.velocity[j];
                 const double rhoj = p.density[j];
                 divergence += mj / rhoj * vij.dot(gradW);
-                acc -= (mj * (pOverRho2i + p.pressure[j] / (rhoj * rhoj))) * gradW;
-                acc += Visc::term(model.viscosity, mj, rhoi, rhoj, rij, r2, vij, gradW);
+                // A wall never pulls: in a fluid-wall pair a fluid pressure below zero is
+                // taken as zero, so a splash that lost density does not stick to the wall.
+                const double pi = fluidNeighbour ? pOverRho2i : std::max(pOverRho2i, 0.0);
+                acc -= (mj * (pi + p.pressure[j] / (rhoj * rhoj))) * gradW;
+                const Vector<Dim> vijViscous =
+                    fluidNeighbour ? vij : Vector<Dim>(vi - wallViscousVelocity[j - p.fluidCount]);
+                acc += Visc::term(model.viscosity, mj, rhoi, rhoj, rij, r2, vijViscous, gradW);
                 if (fluidNeighbour && model.xsphEpsilon > 0.0)
                     xsph -= (mj / rhoj * kernel.value(r)) * vij;
             }
@@ -75,7 +83,7 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
         const std::size_t i = static_cast<std::size_t>(ii);
         out.acceleration[i].setZero();
         out.xsph[i].setZero();
-        if (!model.wallsInSums) {
+        if (!model.wallsInSums || !model.wallContinuity) {
             out.densityRate[i] = 0.0;
             continue;
         }

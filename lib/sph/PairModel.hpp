@@ -12,6 +12,7 @@ struct PairModel {
     RepulsiveWallForce repulsive{0.0, 1.0, 1.0};
     bool wallsInSums = true;     // virtual wall particles enter continuity and momentum
     bool repulsiveWalls = true;  // Monaghan's repulsive force from wall particles
+    bool wallContinuity = true;  // wall density follows continuity (else set by the wall model)
     double xsphEpsilon = 0.0;
     Vector<Dim> gravity = Vector<Dim>::Zero();
 };

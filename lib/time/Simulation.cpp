@@ -3,6 +3,7 @@
 #include "io/TimeName.hpp"
 #include "particles/ParticleSetIO.hpp"
 #include "sph/FluidRates.hpp"
+#include "sph/GeneralisedWall.hpp"
 #include "sph/ShepardFilter.hpp"
 #include "time/RunError.hpp"
 #include "time/WriteSchedule.hpp"
@@ -55,6 +56,7 @@ const char* wallName(WallModel w)
     case WallModel::virtualRepulsive: return "virtual particles + repulsive force";
     case WallModel::virtualOnly: return "virtual particles";
     case WallModel::repulsiveOnly: return "repulsive force";
+    case WallModel::adami: return "generalised wall (Adami et al. 2012), no-slip";
     }
     return "";
 }
@@ -82,14 +84,17 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
     model_.viscosity = {phys.rho0 * phys.nu, s.alpha, s.beta, phys.c0, h, 0.01 * h * h};
     model_.repulsive = {s.repulsiveCoefficient * phys.c0 * phys.c0, h, 0.5 * particles_.dx};
     model_.wallsInSums = s.walls != WallModel::repulsiveOnly;
-    model_.repulsiveWalls = s.walls != WallModel::virtualOnly;
+    model_.repulsiveWalls = s.walls == WallModel::virtualRepulsive || s.walls == WallModel::repulsiveOnly;
+    model_.wallContinuity = s.walls != WallModel::adami;
     model_.xsphEpsilon = s.xsphEpsilon;
     model_.gravity = toVector<Dim>(setup.gravity);
     stepInputs_ = {setup.control.maxCo, h, phys.c0,
                    s.viscosity == ViscosityModel::morris || s.viscosity == ViscosityModel::morrisArtificial ? phys.nu : 0.0,
                    setup.control.maxDeltaT};
     rates_.resize(particles_.size());
-    if (freshStart && model_.wallsInSums) initialiseWallDensity();
+    wallViscousVelocity_.assign(particles_.velocity.begin() + static_cast<std::ptrdiff_t>(particles_.fluidCount),
+                                particles_.velocity.end());
+    if (freshStart && model_.wallContinuity && model_.wallsInSums) initialiseWallDensity();
     updatePressure();
 }
 
@@ -166,10 +171,18 @@ void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
 {
     updatePressure();
     if (cells_.build(particles_.position)) checkParticles();
+    if (setup_.schemes.walls == WallModel::adami) {
+        std::visit(
+            [&](const auto& kernel, const auto& eos) {
+                updateGeneralisedWalls(particles_, cells_, kernel, eos, model_.gravity, wallViscousVelocity_);
+            },
+            kernel_, eos_);
+    }
     std::visit(
         [&](const auto& kernel, const auto& viscosity) {
             using Visc = std::decay_t<decltype(viscosity)>;
-            computeRates<Dim, std::decay_t<decltype(kernel)>, Visc>(particles_, cells_, kernel, model_, rates);
+            computeRates<Dim, std::decay_t<decltype(kernel)>, Visc>(particles_, cells_, kernel, model_,
+                                                                     wallViscousVelocity_, rates);
         },
         kernel_, viscosity_);
 }
@@ -233,6 +246,7 @@ RunSummary Simulation<Dim>::run(std::ostream& log)
     double lastReport = -1.0;
     const double span = control.endTime - time_;
     const double startTime = time_;
+    const long long firstStep = step_;
     const bool stopNow = control.stopAt != StopAt::endTime;
     const double endTolerance = 1e-9 * std::max(span, 1e-300);
 
@@ -251,7 +265,7 @@ RunSummary Simulation<Dim>::run(std::ostream& log)
         const double nextWrite = schedule.nextWriteTime();
         if (std::fabs(time_ - nextWrite) <= 1e-9 * control.writeInterval) time_ = nextWrite;
         if (setup_.schemes.densityFilter == DensityFilter::shepard && step_ % setup_.schemes.filterEvery == 0) {
-            std::visit([&](const auto& k) { applyShepardFilter(particles_, cells_, k, scratch_); }, kernel_);
+            std::visit([&](const auto& k) { applyShepardFilter(particles_, cells_, k, model_.wallsInSums, scratch_); }, kernel_);
         }
         evaluateRates(rates_);
         checkParticles();
@@ -272,10 +286,11 @@ RunSummary Simulation<Dim>::run(std::ostream& log)
     if (control.stopAt != StopAt::noWriteNow && lastWrittenTime_ != time_ && time_ > startTime) write(log);
     if (control.stopAt == StopAt::writeNow && time_ == startTime) write(log);
 
-    RunSummary summary{time_, step_, writes_, secondsSince(wallStart)};
+    RunSummary summary{time_, step_ - firstStep, writes_, secondsSince(wallStart)};
     fmt::print(log, "\nExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", summary.wallSeconds, summary.wallSeconds);
-    fmt::print(log, "{} steps, {:.3g} particle-steps/s\n\nEnd\n", step_,
-               static_cast<double>(step_) * static_cast<double>(particles_.size()) / std::max(summary.wallSeconds, 1e-9));
+    fmt::print(log, "{} steps, {:.3g} particle-steps/s\n\nEnd\n", summary.steps,
+               static_cast<double>(summary.steps) * static_cast<double>(particles_.size()) /
+                   std::max(summary.wallSeconds, 1e-9));
     return summary;
 }
 

@@ -60,6 +60,7 @@ private:
     PredictorCorrector<Dim> integrator_;
     TimeStepInputs stepInputs_;
     std::vector<double> scratch_;
+    std::vector<Vector<Dim>> wallViscousVelocity_; // per wall particle, for the viscous term
     double time_;
     long long step_;
     double deltaT_;

@@ -31,7 +31,7 @@ double median(std::vector<double> values)
     return values[values.size() / 2];
 }
 
-double timeOf(const std::function<void()>& work, int repeats)
+double timeOf(const std::function<void()> &work, int repeats)
 {
     std::vector<double> seconds;
     for (int r = 0; r < repeats; ++r) {
@@ -94,18 +94,19 @@ marea::TimeDirectoryContent makeContent(std::size_t n)
     return content;
 }
 
-std::vector<int> parseLevels(const std::string& text)
+std::vector<int> parseLevels(const std::string &text)
 {
     std::vector<int> levels;
     std::stringstream in(text);
     std::string item;
-    while (std::getline(in, item, ',')) levels.push_back(std::stoi(item));
+    while (std::getline(in, item, ','))
+        levels.push_back(std::stoi(item));
     return levels;
 }
 
 } // namespace
 
-int main(int argc, char** argv)
+int main(int argc, char **argv)
 {
     std::size_t n = 1'000'000;
     int repeats = 3;
@@ -114,10 +115,14 @@ int main(int argc, char** argv)
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string option = argv[i];
         const std::string value = argv[i + 1];
-        if (option == "-n") n = std::stoul(value);
-        else if (option == "-r") repeats = std::max(1, std::stoi(value));
-        else if (option == "-l") levels = parseLevels(value);
-        else if (option == "-d") scratch = value;
+        if (option == "-n")
+            n = std::stoul(value);
+        else if (option == "-r")
+            repeats = std::max(1, std::stoi(value));
+        else if (option == "-l")
+            levels = parseLevels(value);
+        else if (option == "-d")
+            scratch = value;
         else {
             std::fprintf(stderr, "unknown option %s\n", option.c_str());
             return 2;
@@ -138,8 +143,7 @@ int main(int argc, char** argv)
                         static_cast<double>(fs::file_size(file)) / 1e6);
         }
         const fs::path state = scratch / "state.h5";
-        const double tState =
-            timeOf([&] { marea::writeStateFile(state, content.state); }, repeats);
+        const double tState = timeOf([&] { marea::writeStateFile(state, content.state); }, repeats);
         std::printf("state.h5             : %8.3f s  %8.1f MB\n", tState,
                     static_cast<double>(fs::file_size(state)) / 1e6);
         const double tRead = timeOf([&] { (void)marea::readStateFile(state); }, repeats);
@@ -148,12 +152,11 @@ int main(int argc, char** argv)
         const fs::path caseDir = scratch / "case";
         fs::create_directories(caseDir);
         marea::TimeDirectoryWriter writer(caseDir, "case");
-        const double tDir =
-            timeOf([&] { writer.write(0.05, "0.05", content); }, repeats);
+        const double tDir = timeOf([&] { writer.write(0.05, "0.05", content); }, repeats);
         std::printf("time directory (default level %d): %8.3f s\n",
                     marea::VtpOptions{}.compressionLevel, tDir);
         fs::remove_all(scratch);
-    } catch (const std::exception& error) {
+    } catch (const std::exception &error) {
         std::fprintf(stderr, "benchmarkOutput: %s\n", error.what());
         return 1;
     }

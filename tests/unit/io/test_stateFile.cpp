@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path freshDir(const std::string& name)
+fs::path freshDir(const std::string &name)
 {
     const fs::path dir = fs::temp_directory_path() / ("marea-test-state-" + name);
     fs::remove_all(dir);
@@ -44,7 +44,8 @@ marea::StateFileData makeState(int dim, std::size_t n, bool withTemperature)
         s.mass.push_back(1000.0 * 0.0342 * 0.0342 + x * 1e-17);
         s.density.push_back(1000.0 + std::sqrt(x));
         s.pressure.push_back(i == 1 ? std::numeric_limits<double>::denorm_min() : -x / 3.0);
-        if (withTemperature) s.temperature.push_back(293.15 + x / 9.0);
+        if (withTemperature)
+            s.temperature.push_back(293.15 + x / 9.0);
         s.kind.push_back(static_cast<std::uint8_t>(i % 2));
         s.region.push_back(static_cast<std::int32_t>(i % 2));
         s.id.push_back(static_cast<std::int64_t>(n - i) * 1'000'000'007);
@@ -55,12 +56,12 @@ marea::StateFileData makeState(int dim, std::size_t n, bool withTemperature)
 }
 
 // Bit for bit, so -0.0 against 0.0 would count as a difference.
-bool sameBits(const std::vector<double>& a, const std::vector<double>& b)
+bool sameBits(const std::vector<double> &a, const std::vector<double> &b)
 {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-void expectSame(const marea::StateFileData& a, const marea::StateFileData& b)
+void expectSame(const marea::StateFileData &a, const marea::StateFileData &b)
 {
     EXPECT_EQ(a.dimension, b.dimension);
     EXPECT_EQ(a.time, b.time);
@@ -84,7 +85,7 @@ void expectSame(const marea::StateFileData& a, const marea::StateFileData& b)
 }
 
 template <typename T>
-void replaceDataset(const fs::path& file, const char* name, hid_t type, std::vector<T> values)
+void replaceDataset(const fs::path &file, const char *name, hid_t type, std::vector<T> values)
 {
     const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);
@@ -98,12 +99,12 @@ void replaceDataset(const fs::path& file, const char* name, hid_t type, std::vec
     H5Fclose(f);
 }
 
-void expectInputError(const fs::path& file, const std::string& key)
+void expectInputError(const fs::path &file, const std::string &key)
 {
     try {
         (void)marea::readStateFile(file);
         FAIL() << "expected InputError for " << key;
-    } catch (const marea::InputError& error) {
+    } catch (const marea::InputError &error) {
         EXPECT_EQ(error.file(), file.string());
         EXPECT_EQ(error.line(), 0);
         EXPECT_EQ(error.key(), key) << error.what();
@@ -169,8 +170,8 @@ TEST(StateFile, MissingOrForeignFileIsAnInputError)
     expectInputError(dir / "text.h5", "");
 
     // An HDF5 file that is not ours.
-    const hid_t f = H5Fcreate((dir / "other.h5").string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT,
-                              H5P_DEFAULT);
+    const hid_t f =
+        H5Fcreate((dir / "other.h5").string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     H5Fclose(f);
     expectInputError(dir / "other.h5", "format");
     fs::remove_all(dir);
@@ -210,7 +211,7 @@ TEST(StateFile, UnwritablePathThrowsRuntimeError)
     try {
         marea::writeStateFile(dir / "notAFolder" / "state.h5", makeState(2, 10, false));
         FAIL() << "expected std::runtime_error";
-    } catch (const std::runtime_error& error) {
+    } catch (const std::runtime_error &error) {
         EXPECT_NE(std::string(error.what()).find("notAFolder"), std::string::npos);
     }
     auto bad = makeState(2, 10, false);

@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path freshDir(const std::string& name)
+fs::path freshDir(const std::string &name)
 {
     const fs::path dir = fs::temp_directory_path() / ("marea-test-timeDir-" + name);
     fs::remove_all(dir);
@@ -29,7 +29,7 @@ marea::TimeDirectoryContent makeContent(std::size_t fluid, std::size_t walls)
     content.fluid.fields = {{"pressure", 1, std::vector<double>(fluid, 1.0), false}};
     content.walls.dimension = 2;
     content.walls.positions.assign(2 * walls, 0.25);
-    auto& s = content.state;
+    auto &s = content.state;
     const std::size_t n = fluid + walls;
     s.position.assign(2 * n, 0.5);
     s.velocity.assign(2 * n, 0.0);
@@ -45,17 +45,17 @@ marea::TimeDirectoryContent makeContent(std::size_t fluid, std::size_t walls)
     return content;
 }
 
-std::vector<std::string> namesIn(const fs::path& dir)
+std::vector<std::string> namesIn(const fs::path &dir)
 {
     std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir)) {
+    for (const auto &entry : fs::directory_iterator(dir)) {
         names.push_back(entry.path().filename().string());
     }
     std::sort(names.begin(), names.end());
     return names;
 }
 
-std::string readText(const fs::path& file)
+std::string readText(const fs::path &file)
 {
     std::ifstream in(file);
     std::stringstream text;

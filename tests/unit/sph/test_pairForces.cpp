@@ -59,7 +59,8 @@ void checkMomentum(const std::string& kernelName)
             model.gravity = Vector<Dim>::Zero();
             RateFields<Dim> rates;
             rates.resize(p.size());
-            computeRates<Dim, std::decay_t<decltype(kernel)>, Visc>(p, cells, kernel, model, rates);
+            const std::vector<Vector<Dim>> noWallVelocity;
+            computeRates<Dim, std::decay_t<decltype(kernel)>, Visc>(p, cells, kernel, model, noWallVelocity, rates);
             Vector<Dim> total = Vector<Dim>::Zero();
             double scale = 0.0;
             for (std::size_t i = 0; i < p.size(); ++i) {
@@ -116,14 +117,14 @@ TEST(PairForces, UniformStateAtRestHasNoInteriorForce)
     PairModel<2> model;
     RateFields<2> rates;
     rates.resize(p.size());
-    computeRates<2, CubicSpline<2>, NoViscosity>(p, cells, kernel, model, rates);
+    computeRates<2, CubicSpline<2>, NoViscosity>(p, cells, kernel, model, {}, rates);
     const std::size_t centre = 10 * 20 + 10;
     EXPECT_LT(rates.acceleration[centre].norm(), 1e-10);
     EXPECT_NEAR(rates.densityRate[centre], 0.0, 1e-12);
 
     // Shepard leaves a uniform density unchanged in the interior.
     std::vector<double> scratch;
-    applyShepardFilter(p, cells, kernel, scratch);
+    applyShepardFilter(p, cells, kernel, false, scratch);
     EXPECT_NEAR(p.density[centre], 1000.0, 1e-9);
 }
 
@@ -149,6 +150,6 @@ TEST(ShepardFilter, ReducesRandomNoise)
     CellList<2> cells(Vector<2>(0, 0), Vector<2>(0.3, 0.3), kernel.radius());
     ASSERT_FALSE(cells.build(p.position));
     std::vector<double> scratch;
-    applyShepardFilter(p, cells, kernel, scratch);
+    applyShepardFilter(p, cells, kernel, false, scratch);
     EXPECT_LT(spread(), 0.5 * before);
 }
