@@ -1,1 +1,21 @@
-# integration tests: run the applications on cases
+# Integration and validation tests: Python scripts that copy a case, run the applications
+# and check the results with VTK's own reader and h5py. They need a Python with Debian's
+# python3-vtk9, python3-h5py and numpy (etc/install-dependencies installs them).
+find_program(MAREA_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT MAREA_TEST_PYTHON)
+  find_program(MAREA_TEST_PYTHON NAMES python3 REQUIRED)
+endif()
+
+function(marea_add_case_test name script labels)
+  add_test(NAME ${name} COMMAND ${MAREA_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  # One OpenMP thread each: ctest runs tests side by side on the machine's cores.
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 1500
+    ENVIRONMENT "MAREA_SOURCE_DIR=${PROJECT_SOURCE_DIR};MAREA_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1")
+endfunction()
+
+marea_add_case_test(genParticlesDamBreak test_genParticlesDamBreak.py integration)
+marea_add_case_test(damBreakShort test_damBreakShort.py integration)
+marea_add_case_test(badInput test_badInput.py integration)
+marea_add_case_test(hydrostaticTank test_hydrostaticTank.py validation)
+marea_add_case_test(damBreakTutorial test_damBreakTutorial.py validation)

@@ -1,0 +1,94 @@
+"""Helpers for marea's integration tests: copy a case, run an application, read results.
+
+The tests run with a Python that has Debian's python3-vtk9, python3-h5py and numpy
+(/usr/bin/python3 here; the pyenv shim on PATH does not see them)."""
+import os
+import shutil
+import subprocess
+import sys
+import xml.etree.ElementTree as ElementTree
+
+try:
+    import h5py
+    import numpy as np
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+except ImportError as error:  # say what to install instead of a traceback
+    sys.exit(f"integration tests need python3-vtk9, python3-h5py and python3-numpy: {error}\n"
+             "run etc/install-dependencies")
+
+SOURCE_DIR = os.environ["MAREA_SOURCE_DIR"]
+BIN_DIR = os.environ["MAREA_BIN"]
+WORK_DIR = os.environ.get("MAREA_TEST_WORK", os.path.join(os.getcwd(), "cases"))
+
+
+def prepare(source, name):
+    """A fresh copy of a case (tutorial or test case) under the test work folder."""
+    src = os.path.join(SOURCE_DIR, source)
+    dst = os.path.join(WORK_DIR, name)
+    shutil.rmtree(dst, ignore_errors=True)
+    shutil.copytree(src, dst, ignore=shutil.ignore_patterns("log.*", "[1-9]*", "0.*", "*.pvd",
+                                                            "particles.h5", "particles.vtp",
+                                                            "postProcessing"))
+    return dst
+
+
+def run(app, case, *args, expect=0):
+    """Runs a marea application in a case; checks the exit status; returns the output."""
+    result = subprocess.run([os.path.join(BIN_DIR, app), "-case", case, *args],
+                            capture_output=True, text=True, timeout=1200)
+    with open(os.path.join(case, f"log.{app}"), "w") as log:
+        log.write(result.stdout + result.stderr)
+    if result.returncode != expect:
+        print(result.stdout[-3000:], result.stderr[-3000:])
+        raise AssertionError(f"{app} exited {result.returncode}, expected {expect}")
+    return result.stdout + result.stderr
+
+
+def time_directories(case):
+    """The written time directories of a case, sorted by time (0/ excluded)."""
+    names = []
+    for name in os.listdir(case):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        if os.path.isdir(os.path.join(case, name)) and name != "0":
+            names.append((t, name))
+    return [name for _, name in sorted(names)]
+
+
+def read_vtp(path):
+    """Points and point arrays of a .vtp file, read with VTK's own XML reader."""
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    if reader.GetErrorCode() != 0:
+        raise AssertionError(f"VTK cannot read {path}")
+    data = reader.GetOutput()
+    arrays = {}
+    point_data = data.GetPointData()
+    for i in range(point_data.GetNumberOfArrays()):
+        arrays[point_data.GetArrayName(i)] = vtk_to_numpy(point_data.GetArray(i))
+    points = vtk_to_numpy(data.GetPoints().GetData()) if data.GetNumberOfPoints() else np.zeros((0, 3))
+    return points, arrays, data.GetNumberOfVerts()
+
+
+def read_pvd(path):
+    """(timestep, part, file) of every DataSet of a ParaView collection."""
+    root = ElementTree.parse(path).getroot()
+    return [(d.get("timestep"), d.get("part"), d.get("file")) for d in root.iter("DataSet")]
+
+
+def read_state(path):
+    """The datasets and attributes of a state.h5 (or particles.h5) as numpy arrays."""
+    with h5py.File(path, "r") as f:
+        data = {key: f[key][()] for key in f.keys()}
+        data.update({key: f.attrs[key] for key in f.attrs.keys()})
+    return data
+
+
+def check(condition, message):
+    if not condition:
+        raise AssertionError(message)
+    print("ok:", message)

@@ -1,0 +1,23 @@
+"""A tank at rest: a 1 m water column in a box with generalised (Adami) walls and the
+dam-break formulation otherwise. After 1 s the largest speed stays below 2% of sqrt(g H)
+and the pressure of the bottom row of fluid is within 5% of rho0 g (H - y)."""
+import numpy as np
+from mareaCase import check, prepare, read_state, run
+
+case = prepare("tests/integration/cases/hydrostaticTank", "hydrostaticTank")
+run("genParticles", case)
+run("wcsph", case)
+g, H, rho0 = 9.81, 1.0, 1000.0
+state = read_state(f"{case}/1/state.h5")
+fluid = state["kind"] == 0
+x, v, p = state["position"][fluid], state["velocity"][fluid], state["pressure"][fluid]
+speed = np.linalg.norm(v, axis=1).max()
+limit = 0.02 * np.sqrt(g * H)
+check(speed < limit, f"max speed {speed:.4g} m/s < 2% of sqrt(gH) = {limit:.4g} m/s")
+dx = state["dx"]
+bottom = x[:, 1] < x[:, 1].min() + 0.5 * dx
+expected = rho0 * g * (H - x[bottom, 1])
+error = abs(p[bottom].mean() / expected.mean() - 1)
+print(f"bottom-row pressure {p[bottom].mean():.1f} Pa, hydrostatic {expected.mean():.1f} Pa "
+      f"(rho0 g H = {rho0 * g * H:.0f} Pa)")
+check(error < 0.05, f"bottom pressure within 5% of hydrostatic: {100 * error:.2f}%")
