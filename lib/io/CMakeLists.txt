@@ -4,6 +4,7 @@ target_sources(marea PRIVATE InputError.cpp Dictionary.cpp
   PhysicalProperties.cpp
   InitialFields.cpp
   CaseSetup.cpp
+  ParticlePreview.cpp
   VtpWriter.cpp
   PvdCollection.cpp
   TimeName.cpp

@@ -6,6 +6,7 @@
 #include "io/InputError.hpp"
 #include "io/ParticleDict.hpp"
 #include "io/ParticleFile.hpp"
+#include "io/ParticlePreview.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -42,10 +43,6 @@ void printSummary(const marea::ParticleSettings& settings, const marea::Generate
                fmt::join(particles.domainMax, " "));
 }
 
-// The VTK preview constant/particles.vtp is written here, beside particles.h5, once the
-// VTK writer takes ParticleFileData.
-void writePreview(const fs::path& /*caseDir*/, const marea::GeneratedParticles& /*particles*/) {}
-
 } // namespace
 
 int main(int argc, char** argv)
@@ -71,10 +68,10 @@ int main(int argc, char** argv)
         const marea::GeneratedParticles particles = marea::generateParticles(settings, rho0);
         const fs::path file = caseDir / "constant" / "particles.h5";
         marea::writeParticleFile(file, particles);
-        writePreview(caseDir, particles);
+        marea::writeParticlePreview(caseDir / "constant" / "particles.vtp", particles);
         printSummary(settings, particles);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        fmt::print("Wrote {}\n\nExecutionTime = {:.3f} s\n\nEnd\n", file.string(), seconds);
+        fmt::print("Wrote {} and the preview constant/particles.vtp\n\nExecutionTime = {:.3f} s\n\nEnd\n", file.string(), seconds);
     } catch (const marea::InputError& e) {
         std::cerr << "\n--> marea error: " << e.what() << "\n";
         return 1;
