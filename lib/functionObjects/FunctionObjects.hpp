@@ -1,0 +1,32 @@
+#pragma once
+// The function objects of a case: every entry of functions: in system/controlDict, each
+// validated before any output is created, each writing
+//   postProcessing/<name>/<startTimeName>/<name>.dat
+// A restart from a later time writes a new folder beside the first, as OpenFOAM does.
+#include "functionObjects/FunctionObject.hpp"
+#include "io/ControlDict.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace marea {
+
+// Stops with an InputError (system/controlDict, line, key) on an unknown type, listing the
+// valid ones, or on any bad key of any entry; then creates the output files. Throws
+// std::runtime_error when an output file cannot be created.
+template <int Dim>
+std::vector<std::unique_ptr<FunctionObject<Dim>>>
+makeFunctionObjects(const std::vector<FunctionObjectSettings>& functions,
+                    const std::filesystem::path& caseDir, double startTime,
+                    const std::vector<Region>& regions);
+
+// The types a controlDict may name.
+std::vector<std::string> functionObjectTypes();
+
+// The start-time folder's name, as OpenFOAM names it: "0" for 0, else the shortest %g
+// form that reads back as the same number ("0.05", "1e-05").
+std::string postProcessingTimeName(double startTime);
+
+} // namespace marea
