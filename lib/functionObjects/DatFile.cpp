@@ -24,7 +24,8 @@ DatFile::DatFile(std::filesystem::path path) : path_(std::move(path))
 
 void DatFile::writeLine(std::string_view text)
 {
-    if (!file_) throw std::logic_error("DatFile::writeLine on a closed file");
+    if (!file_)
+        throw std::logic_error("DatFile::writeLine on a closed file");
     const bool ok = std::fwrite(text.data(), 1, text.size(), file_.get()) == text.size() &&
                     std::fputc('\n', file_.get()) != EOF && std::fflush(file_.get()) == 0;
     if (!ok)
@@ -34,7 +35,8 @@ void DatFile::writeLine(std::string_view text)
 
 void DatFile::close()
 {
-    if (!file_) return;
+    if (!file_)
+        return;
     const bool ok = std::fclose(file_.release()) == 0;
     if (!ok)
         throw std::runtime_error(

@@ -18,15 +18,16 @@ namespace marea {
 // std::runtime_error when an output file cannot be created.
 template <int Dim>
 std::vector<std::unique_ptr<FunctionObject<Dim>>>
-makeFunctionObjects(const std::vector<FunctionObjectSettings>& functions,
-                    const std::filesystem::path& caseDir, double startTime,
-                    const std::vector<Region>& regions);
+makeFunctionObjects(const std::vector<FunctionObjectSettings> &functions,
+                    const std::filesystem::path &caseDir, double startTime,
+                    const std::vector<Region> &regions);
 
 // The types a controlDict may name.
 std::vector<std::string> functionObjectTypes();
 
-// The start-time folder's name, as OpenFOAM names it: "0" for 0, else the shortest %g
-// form that reads back as the same number ("0.05", "1e-05").
+// The start-time folder's name, as OpenFOAM names time directories: "0" for 0, else %g at
+// 6 digits (OpenFOAM's default timePrecision), or at the fewest digits above that which
+// read back as the same number ("0.05", "100", "1e-05", "0.30000000000000004").
 std::string postProcessingTimeName(double startTime);
 
 } // namespace marea

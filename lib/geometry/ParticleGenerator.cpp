@@ -169,6 +169,7 @@ void setDomain(GeneratedParticles& out, const ParticleSettings& s)
 {
     const auto dim = static_cast<std::size_t>(s.dimension);
     if (s.domain) {
+        out.periodic = s.periodic;
         out.domainMin = s.domain->min;
         out.domainMax = s.domain->max;
         return;

@@ -198,7 +198,7 @@ RegionSettings readRegion(const Dictionary& regions, const std::string& name,
 
 ParticleSettings parseParticleDict(const Dictionary& dict, const std::filesystem::path& caseDir)
 {
-    dict.allowOnly({"dimension", "dx", "hdx", "geometry", "domain", "regions"});
+    dict.allowOnly({"dimension", "dx", "hdx", "geometry", "domain", "periodic", "regions"});
     ParticleSettings settings;
     settings.file = dict.file();
     settings.dimension = dict.getInteger("dimension", 2, Range::between(2, 3));
@@ -222,6 +222,29 @@ ParticleSettings parseParticleDict(const Dictionary& dict, const std::filesystem
                             readPoint(domain, "max", settings.dimension)};
         requireOrdered(domain, bounds.min, bounds.max, "max");
         settings.domain = bounds;
+    }
+
+    // Periodic axes repeat the domain along them (Poiseuille and Couette flows): the
+    // period is the domain's extent, so the domain must be given and hold whole lattice steps.
+    settings.periodic.assign(static_cast<std::size_t>(settings.dimension), 0);
+    if (dict.has("periodic")) {
+        const std::vector<std::string> axes = dict.getStringList("periodic");
+        const std::vector<std::string> names{"x", "y", "z"};
+        for (const auto& axis : axes) {
+            const auto it = std::find(names.begin(), names.begin() + settings.dimension, axis);
+            if (it == names.begin() + settings.dimension)
+                dict.fail("periodic", "'" + axis + "' is not an axis of this case", "write periodic: [x] (or y, z)");
+            if (!settings.domain)
+                dict.fail("periodic", "a periodic axis needs the domain, whose extent is the period",
+                          "add domain: { min: (..), max: (..) }");
+            const auto a = static_cast<std::size_t>(it - names.begin());
+            const double steps = (settings.domain->max[a] - settings.domain->min[a]) / settings.dx;
+            if (std::fabs(steps - std::round(steps)) > 1e-6 * steps)
+                dict.fail("periodic", fmt::format("the period along {} ({} m) is not a whole number of dx", axis,
+                                                  settings.domain->max[a] - settings.domain->min[a]),
+                          "make the domain extent along the periodic axis a multiple of dx");
+            settings.periodic[a] = 1;
+        }
     }
 
     if (!dict.isDict("regions"))

@@ -48,6 +48,7 @@ struct ParticleDomain {
     std::vector<double> min, max;
 };
 
+
 struct ParticleSettings {
     int dimension = 2;
     double dx = 0.0;
@@ -55,6 +56,7 @@ struct ParticleSettings {
     std::string geometryName;                    // as written in the dictionary
     std::optional<std::filesystem::path> geometry; // its path, known to exist
     std::optional<ParticleDomain> domain;          // unset: particles' bounding box grown by 2 h
+    std::vector<std::uint8_t> periodic;            // per axis: 1 when the domain repeats along it
     std::vector<RegionSettings> regions;         // in the order of the file
     std::string file = "system/particleDict";    // how messages name the dictionary
 

@@ -169,6 +169,9 @@ void writeContents(Writer& w, const ParticleFileData& d)
                 d.regionKinds.size());
     w.attribute("domainMin", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.domainMin.data(), dim);
     w.attribute("domainMax", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.domainMax.data(), dim);
+    std::vector<std::uint8_t> periodic = d.periodic;
+    periodic.resize(static_cast<std::size_t>(dim), 0);
+    w.attribute("periodic", H5T_STD_U8LE, H5T_NATIVE_UINT8, periodic.data(), dim);
     w.finish();
 }
 
@@ -310,6 +313,8 @@ ParticleFileData readContents(const Reader& r)
     d.domainMax = r.attribute<double>("domainMax", H5T_NATIVE_DOUBLE);
     if (d.domainMin.size() != dim || d.domainMax.size() != dim)
         r.damaged("domainMin", "the domain bounds do not match the dimension");
+    d.periodic = r.attribute<std::uint8_t>("periodic", H5T_NATIVE_UINT8);
+    if (d.periodic.size() != dim) r.damaged("periodic", "the periodic axes do not match the dimension");
 
     for (std::size_t i = 0; i < d.size(); ++i) {
         if (d.kind[i] > 1) r.damaged("kind", fmt::format("particle {} has kind {}", i, d.kind[i]));

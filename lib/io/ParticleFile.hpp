@@ -22,6 +22,7 @@ struct ParticleFileData {
     std::vector<std::string> regionNames;
     std::vector<std::uint8_t> regionKinds;
     std::vector<double> domainMin, domainMax; // dimension each
+    std::vector<std::uint8_t> periodic;       // dimension: 1 for a periodic axis (the domain repeats)
     std::size_t size() const { return mass.size(); }
 };
 

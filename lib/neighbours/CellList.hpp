@@ -1,14 +1,17 @@
 #pragma once
-// Cell-linked list: the domain cut into cubic cells of the kernel support, particles sorted
-// by cell with a counting sort (count, exclusive scan, scatter: O(N), no allocation after
-// the first build). A neighbour query visits the 3^Dim cells around a point, each row of
-// cells as one contiguous range.
+// Cell-linked list: the domain cut into cells at least the kernel support wide, particles
+// sorted by cell with a counting sort (count, exclusive scan, scatter: O(N), no allocation
+// after the first build). A neighbour query visits the 3^Dim cells around a point, each row
+// of cells as one contiguous range. Along a periodic axis the cells wrap around, and the
+// query hands each candidate with the shift that brings it next to the point.
 #include "core/Vector.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 namespace marea {
@@ -16,13 +19,22 @@ namespace marea {
 template <int Dim>
 class CellList {
 public:
-    CellList(const Vector<Dim>& lower, const Vector<Dim>& upper, double cellSize)
-        : lower_(lower), invCell_(1.0 / cellSize)
+    CellList(const Vector<Dim>& lower, const Vector<Dim>& upper, double cellSize,
+             std::array<bool, Dim> periodic = {})
+        : lower_(lower), periodic_(periodic)
     {
         cellCount_ = 1;
         for (int d = 0; d < Dim; ++d) {
-            cells_[d] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil((upper[d] - lower[d]) * invCell_)));
+            const double extent = upper[d] - lower[d];
+            // A periodic axis holds a whole number of cells, so the cells tile the period.
+            cells_[d] = periodic[d] ? static_cast<std::int64_t>(std::floor(extent / cellSize))
+                                    : std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(extent / cellSize)));
+            if (periodic[d] && cells_[d] < 3)
+                throw std::invalid_argument("a periodic axis must be at least three kernel supports long");
+            invCell_[d] = periodic[d] ? static_cast<double>(cells_[d]) / extent : 1.0 / cellSize;
+            period_[d] = extent;
             cellCount_ *= cells_[d];
+            anyPeriodic_ = anyPeriodic_ || periodic[d];
         }
         cellStart_.assign(static_cast<std::size_t>(cellCount_) + 1, 0);
     }
@@ -43,23 +55,31 @@ public:
         }
         for (std::size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
         fill_.assign(cellStart_.begin(), cellStart_.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) sorted_[fill_[static_cast<std::size_t>(cellOf_[i])]++] = static_cast<std::uint32_t>(i);
+        for (std::size_t i = 0; i < n; ++i)
+            sorted_[fill_[static_cast<std::size_t>(cellOf_[i])]++] = static_cast<std::uint32_t>(i);
         return std::nullopt;
     }
 
-    // Calls f(j) for every particle j in the cells adjacent to point (including itself).
+    // Calls f(j, shift) for every particle j in the cells adjacent to point (its own
+    // included); x_j + shift is the image of j next to the point (zero without periodicity).
     template <class F>
     void forEachCandidate(const Vector<Dim>& point, F&& f) const
     {
         std::int64_t c[Dim];
         for (int d = 0; d < Dim; ++d)
-            c[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((point[d] - lower_[d]) * invCell_)), 0, cells_[d] - 1);
+            c[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((point[d] - lower_[d]) * invCell_[d])), 0,
+                                            cells_[d] - 1);
+        if (anyPeriodic_) {
+            forEachPeriodicCandidate(c, f);
+            return;
+        }
+        const Vector<Dim> noShift = Vector<Dim>::Zero();
         const std::int64_t x0 = std::max<std::int64_t>(c[0] - 1, 0);
         const std::int64_t x1 = std::min<std::int64_t>(c[0] + 1, cells_[0] - 1);
         auto visitRow = [&](std::int64_t rowOffset) {
             const std::uint32_t begin = cellStart_[static_cast<std::size_t>(rowOffset + x0)];
             const std::uint32_t end = cellStart_[static_cast<std::size_t>(rowOffset + x1 + 1)];
-            for (std::uint32_t k = begin; k < end; ++k) f(static_cast<std::size_t>(sorted_[k]));
+            for (std::uint32_t k = begin; k < end; ++k) f(static_cast<std::size_t>(sorted_[k]), noShift);
         };
         const std::int64_t y0 = std::max<std::int64_t>(c[1] - 1, 0), y1 = std::min<std::int64_t>(c[1] + 1, cells_[1] - 1);
         if constexpr (Dim == 2) {
@@ -71,14 +91,60 @@ public:
         }
     }
 
+    // Brings a point back into the domain along the periodic axes.
+    void wrap(Vector<Dim>& x) const
+    {
+        for (int d = 0; d < Dim; ++d) {
+            if (!periodic_[d]) continue;
+            x[d] -= period_[d] * std::floor((x[d] - lower_[d]) / period_[d]);
+            if (x[d] >= lower_[d] + period_[d]) x[d] = lower_[d]; // round-off at the upper end
+        }
+    }
+
+    bool periodic() const { return anyPeriodic_; }
     std::int64_t cellCount() const { return cellCount_; }
 
 private:
+    template <class F>
+    void forEachPeriodicCandidate(const std::int64_t (&c)[Dim], F& f) const
+    {
+        std::array<int, Dim> offset;
+        offset.fill(-1);
+        while (true) {
+            std::int64_t index = 0, stride = 1;
+            bool inside = true;
+            Vector<Dim> shift = Vector<Dim>::Zero();
+            for (int d = 0; d < Dim; ++d) {
+                std::int64_t k = c[d] + offset[d];
+                if (k < 0 || k >= cells_[d]) {
+                    if (!periodic_[d]) {
+                        inside = false;
+                        break;
+                    }
+                    // The cell across the period: its particles sit one period away.
+                    shift[d] = k < 0 ? -period_[d] : period_[d];
+                    k = k < 0 ? k + cells_[d] : k - cells_[d];
+                }
+                index += k * stride;
+                stride *= cells_[d];
+            }
+            if (inside) {
+                for (std::uint32_t s = cellStart_[static_cast<std::size_t>(index)];
+                     s < cellStart_[static_cast<std::size_t>(index) + 1]; ++s)
+                    f(static_cast<std::size_t>(sorted_[s]), shift);
+            }
+            int d = 0;
+            while (d < Dim && offset[d] == 1) offset[d++] = -1;
+            if (d == Dim) break;
+            ++offset[d];
+        }
+    }
+
     std::optional<std::int64_t> cellIndex(const Vector<Dim>& p) const
     {
         std::int64_t index = 0, stride = 1;
         for (int d = 0; d < Dim; ++d) {
-            const double s = (p[d] - lower_[d]) * invCell_;
+            const double s = (p[d] - lower_[d]) * invCell_[d];
             if (!(s >= 0.0) || s >= static_cast<double>(cells_[d])) return std::nullopt; // also catches NaN
             index += static_cast<std::int64_t>(s) * stride;
             stride *= cells_[d];
@@ -87,7 +153,10 @@ private:
     }
 
     Vector<Dim> lower_;
-    double invCell_;
+    std::array<bool, Dim> periodic_;
+    bool anyPeriodic_ = false;
+    double invCell_[Dim];
+    double period_[Dim];
     std::int64_t cells_[Dim];
     std::int64_t cellCount_;
     std::vector<std::uint32_t> cellStart_, fill_, sorted_;

@@ -39,8 +39,8 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
         Vector<Dim> xsph = Vector<Dim>::Zero();
         double divergence = 0.0;
 
-        cells.forEachCandidate(xi, [&](std::size_t j) {
-            const Vector<Dim> rij = xi - p.position[j];
+        cells.forEachCandidate(xi, [&](std::size_t j, const Vector<Dim>& shift) {
+            const Vector<Dim> rij = xi - (p.position[j] + shift);
             const double r2 = rij.squaredNorm();
             if (r2 >= radius2 || j == i) return;
             const double r = std::sqrt(r2);
@@ -90,9 +90,9 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
         const Vector<Dim> xi = p.position[i];
         const Vector<Dim> vi = p.velocity[i];
         double divergence = 0.0;
-        cells.forEachCandidate(xi, [&](std::size_t j) {
+        cells.forEachCandidate(xi, [&](std::size_t j, const Vector<Dim>& shift) {
             if (j >= p.fluidCount) return;
-            const Vector<Dim> rij = xi - p.position[j];
+            const Vector<Dim> rij = xi - (p.position[j] + shift);
             const double r2 = rij.squaredNorm();
             if (r2 >= radius2 || r2 == 0.0) return;
             const double r = std::sqrt(r2);

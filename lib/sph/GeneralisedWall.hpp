@@ -30,9 +30,9 @@ void updateGeneralisedWalls(ParticleSet<Dim>& p, const CellList<Dim>& cells, con
         const std::size_t w = static_cast<std::size_t>(ii);
         double weight = 0.0, gauge = 0.0;
         Vector<Dim> velocity = Vector<Dim>::Zero();
-        cells.forEachCandidate(p.position[w], [&](std::size_t f) {
+        cells.forEachCandidate(p.position[w], [&](std::size_t f, const Vector<Dim>& shift) {
             if (f >= p.fluidCount) return;
-            const Vector<Dim> rwf = p.position[w] - p.position[f];
+            const Vector<Dim> rwf = p.position[w] - (p.position[f] + shift);
             const double r2 = rwf.squaredNorm();
             if (r2 >= radius2) return;
             const double W = kernel.value(std::sqrt(r2));

@@ -24,9 +24,9 @@ void applyShepardFilter(ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
     for (std::ptrdiff_t ii = 0; ii < nFluid; ++ii) {
         const std::size_t i = static_cast<std::size_t>(ii);
         double mass = 0.0, volume = 0.0;
-        cells.forEachCandidate(p.position[i], [&](std::size_t j) {
+        cells.forEachCandidate(p.position[i], [&](std::size_t j, const Vector<Dim>& shift) {
             if (j >= p.fluidCount && !includeWalls) return;
-            const double r2 = (p.position[i] - p.position[j]).squaredNorm();
+            const double r2 = (p.position[i] - (p.position[j] + shift)).squaredNorm();
             if (r2 >= radius2) return;
             const double w = kernel.value(std::sqrt(r2));
             mass += p.mass[j] * w;

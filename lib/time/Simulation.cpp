@@ -32,6 +32,15 @@ AnyViscosity makeViscosity(ViscosityModel m)
 }
 
 template <int Dim>
+std::array<bool, Dim> periodicAxes(const DomainBounds& domain)
+{
+    std::array<bool, Dim> out{};
+    for (int d = 0; d < Dim; ++d)
+        out[static_cast<std::size_t>(d)] = static_cast<std::size_t>(d) < domain.periodic.size() && domain.periodic[static_cast<std::size_t>(d)];
+    return out;
+}
+
+template <int Dim>
 Vector<Dim> toVector(const std::vector<double>& v)
 {
     Vector<Dim> out;
@@ -75,7 +84,8 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
     : setup_(setup), particles_(std::move(particles)), domainMin_(toVector<Dim>(domain.min)),
       domainMax_(toVector<Dim>(domain.max)), kernel_(makeKernel<Dim>(setup.schemes.kernel, particles_.h)),
       viscosity_(makeViscosity(setup.schemes.viscosity)), eos_(makeEquationOfState(setup.physics)),
-      cells_(domainMin_, domainMax_, std::visit([](const auto& k) { return k.radius(); }, kernel_)),
+      cells_(domainMin_, domainMax_, std::visit([](const auto& k) { return k.radius(); }, kernel_),
+             periodicAxes<Dim>(domain)),
       time_(startTime), step_(startStep), deltaT_(setup.control.deltaT)
 {
     const auto& s = setup.schemes;
@@ -126,9 +136,9 @@ void Simulation<Dim>::initialiseWallDensity()
             const double restPressure = eos.pressure(rho0);
             for (std::size_t i = p.fluidCount; i < p.size(); ++i) {
                 double weight = 0.0, pressure = 0.0;
-                cells_.forEachCandidate(p.position[i], [&](std::size_t j) {
+                cells_.forEachCandidate(p.position[i], [&](std::size_t j, const Vector<Dim>& shift) {
                     if (j >= p.fluidCount) return;
-                    const Vector<Dim> rwf = p.position[i] - p.position[j];
+                    const Vector<Dim> rwf = p.position[i] - (p.position[j] + shift);
                     const double r2 = rwf.squaredNorm();
                     if (r2 >= radius2) return;
                     const double w = kernel.value(std::sqrt(r2));
@@ -170,6 +180,8 @@ template <int Dim>
 void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
 {
     updatePressure();
+    if (cells_.periodic())
+        for (std::size_t i = 0; i < particles_.fluidCount; ++i) cells_.wrap(particles_.position[i]);
     if (cells_.build(particles_.position)) checkParticles();
     if (setup_.schemes.walls == WallModel::adami) {
         std::visit(

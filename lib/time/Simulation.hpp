@@ -18,6 +18,7 @@ namespace marea {
 
 struct DomainBounds {
     std::vector<double> min, max;
+    std::vector<std::uint8_t> periodic; // per axis; empty: none
 };
 
 struct RunSummary {

@@ -82,7 +82,7 @@ int runCase(const CaseSetup& setup, const ParticleFileData& file)
         step = state.step;
         std::cout << "Restarting from " << start.state.string() << "\n";
     }
-    Simulation<Dim> simulation(setup, std::move(particles), DomainBounds{file.domainMin, file.domainMax},
+    Simulation<Dim> simulation(setup, std::move(particles), DomainBounds{file.domainMin, file.domainMax, file.periodic},
                                start.time, step, start.fresh);
     simulation.run(std::cout);
     return 0;

@@ -1,0 +1,1 @@
+marea_add_unit_test(test_functionObjects test_functionObjects.cpp test_functionObjectValues.cpp)

@@ -1,0 +1,251 @@
+// The registry, validation and the files: where they go, what the header says, when lines
+// are written, and that a bad entry writes nothing.
+#include "FunctionObjectTesting.hpp"
+
+#include "functionObjects/Probes.hpp"
+
+#include <algorithm>
+
+using namespace marea;
+using namespace marea::testing;
+
+namespace {
+
+using V2 = Vector<2>;
+
+bool mentions(const std::string &text, const std::string &word)
+{
+    return text.find(word) != std::string::npos;
+}
+
+template <int Dim> InputError makeError(const std::string &entries)
+{
+    TempCase tempCase;
+    const auto e = errorOf([&] {
+        makeFunctionObjects<Dim>(functionsOf(entries), tempCase.path(), 0.0, waterAndTank());
+    });
+    EXPECT_FALSE(std::filesystem::exists(tempCase.path() / "postProcessing"))
+        << "a case that failed validation wrote output";
+    return e;
+}
+
+} // namespace
+
+TEST(FunctionObjects, UnknownTypeListsTheValidOnes)
+{
+    const auto e = makeError<2>("  front: { type: surgeFront }\n"
+                                "  stats:\n"
+                                "    type: fieldStatistic\n");
+    EXPECT_EQ(e.file(), "system/controlDict");
+    EXPECT_EQ(e.line(), 8);
+    EXPECT_EQ(e.key(), "functions.stats.type");
+    for (const auto &type : functionObjectTypes())
+        EXPECT_TRUE(mentions(e.what(), type)) << e.what();
+    EXPECT_TRUE(mentions(e.what(), "did you mean 'fieldStatistics'")) << e.what();
+}
+
+TEST(FunctionObjects, UnknownKeyNamesItAndItsLine)
+{
+    const auto e = makeError<2>("  front:\n"
+                                "    type: surgeFront\n"
+                                "    direction: (1 0)\n"
+                                "    maxHieght: 0.2\n");
+    EXPECT_EQ(e.key(), "functions.front.maxHieght");
+    EXPECT_EQ(e.line(), 9);
+    EXPECT_TRUE(mentions(e.what(), "did you mean 'maxHeight'")) << e.what();
+}
+
+TEST(FunctionObjects, EllipseIsTwoDimensionalOnly)
+{
+    const auto e = makeError<3>("  patch: { type: ellipse }\n");
+    EXPECT_EQ(e.key(), "functions.patch.type");
+    EXPECT_TRUE(mentions(e.problem(), "2D")) << e.what();
+    // The same entry is fine in 2D.
+    TempCase tempCase;
+    EXPECT_EQ(makeFunctionObjects<2>(functionsOf("  patch: { type: ellipse }\n"), tempCase.path(),
+                                     0.0, waterAndTank())
+                  .size(),
+              1u);
+}
+
+TEST(FunctionObjects, BadValuesNameTheirKey)
+{
+    EXPECT_EQ(makeError<2>("  f: { type: surgeFront, direction: (0 0) }\n").key(),
+              "functions.f.direction");
+    EXPECT_EQ(makeError<2>("  f: { type: surgeFront, direction: (1 0 0) }\n").key(),
+              "functions.f.direction");
+    EXPECT_EQ(makeError<2>("  f: { type: surgeFront, region: tank }\n").key(),
+              "functions.f.region");
+    const auto noRegion = makeError<2>("  f: { type: surgeFront, region: watr }\n");
+    EXPECT_EQ(noRegion.key(), "functions.f.region");
+    EXPECT_TRUE(mentions(noRegion.what(), "did you mean 'water'")) << noRegion.what();
+    EXPECT_EQ(makeError<2>("  f: { type: fieldStatistics, writeInterval: -1 }\n").key(),
+              "functions.f.writeInterval");
+    EXPECT_EQ(makeError<2>("  f: { type: columnHeight, band: { min: (1 0), max: (0 1) } }\n").key(),
+              "functions.f.band.max");
+    EXPECT_EQ(makeError<2>("  f: { type: columnHeight, band: { mni: (1 0) } }\n").key(),
+              "functions.f.band.mni");
+    EXPECT_EQ(makeError<2>("  f: { type: probes, fields: [p] }\n").key(), "functions.f.points");
+    EXPECT_EQ(makeError<2>("  f: { type: probes, points: [(0 0 1)], fields: [p] }\n").key(),
+              "functions.f.points");
+    EXPECT_EQ(makeError<2>("  f: { type: probes, points: [[0, 0]], fields: [p] }\n").key(),
+              "functions.f.points");
+    EXPECT_EQ(makeError<2>("  f: { type: probes, points: [(0 0)], fields: [p, Q] }\n").key(),
+              "functions.f.fields");
+    EXPECT_EQ(makeError<2>("  f: { type: probes, points: [(0 0)], fields: [p, p] }\n").key(),
+              "functions.f.fields");
+}
+
+TEST(FunctionObjects, ABadEntryAfterGoodOnesWritesNothing)
+{
+    // makeError checks that postProcessing/ was not created.
+    const auto e = makeError<2>("  front: { type: surgeFront }\n"
+                                "  stats: { type: fieldStatistics }\n"
+                                "  probe: { type: probes, points: [(0 0)], fields: [q] }\n");
+    EXPECT_EQ(e.key(), "functions.probe.fields");
+}
+
+TEST(FunctionObjects, NameMustBeAFolderName)
+{
+    const auto e = makeError<2>("  \"../front\": { type: surgeFront }\n");
+    EXPECT_EQ(e.key(), "functions.../front");
+}
+
+TEST(FunctionObjects, ProbePointSpellings)
+{
+    for (const std::string points :
+         {"[(0.5 0.1), (1 0.2)]", "[(0.5, 0.1), (1, 0.2)]", "\"(0.5 0.1) (1 0.2)\"",
+          "[0.5, 0.1, 1, 0.2]", "\n      - (0.5 0.1)\n      - (1 0.2)"}) {
+        TempCase tempCase;
+        auto objects = makeFunctionObjects<2>(
+            functionsOf("  probe:\n    type: probes\n    fields: [p]\n    points: " + points +
+                        "\n"),
+            tempCase.path(), 0.0, waterAndTank());
+        const auto &probes = dynamic_cast<const Probes<2> &>(*objects.at(0));
+        ASSERT_EQ(probes.points().size(), 2u) << points;
+        EXPECT_EQ(probes.points()[0], V2(0.5, 0.1)) << points;
+        EXPECT_EQ(probes.points()[1], V2(1, 0.2)) << points;
+    }
+}
+
+TEST(FunctionObjects, FileHasHeaderAndOneLinePerExecute)
+{
+    TempCase tempCase;
+    auto objects = makeFunctionObjects<2>(
+        functionsOf("  front: { type: surgeFront, direction: (1 0) }\n"
+                    "  probe: { type: probes, points: [(0.5 0.1)], fields: [p, U] }\n"),
+        tempCase.path(), 0.0, waterAndTank());
+    ASSERT_EQ(objects.size(), 2u);
+    auto p = particlesAt<2>({V2(0.5, 0.1)});
+    for (int step = 0; step < 4; ++step) {
+        p.position[0].x() = 0.5 + 0.25 * step;
+        for (auto &object : objects)
+            object->execute(p, 0.001 * step, step);
+    }
+    for (auto &object : objects)
+        object->finish();
+
+    const auto front = readDat(tempCase.path() / "postProcessing/front/0/front.dat");
+    ASSERT_EQ(front.rows.size(), 4u);
+    for (int step = 0; step < 4; ++step) {
+        ASSERT_EQ(front.rows[step].size(), 2u);
+        EXPECT_EQ(front.rows[step][0], 0.001 * step);
+        EXPECT_EQ(front.rows[step][1], 0.5 + 0.25 * step);
+    }
+    std::string header;
+    for (const auto &line : front.header)
+        header += line + "\n";
+    EXPECT_TRUE(mentions(header, "front")) << header;
+    EXPECT_TRUE(mentions(header, "surgeFront")) << header;
+    EXPECT_TRUE(mentions(header, "direction: (1 0)")) << header;
+    EXPECT_TRUE(mentions(header, "time [s]")) << header;
+    EXPECT_TRUE(mentions(header, "front [m]")) << header;
+    EXPECT_EQ(front.header.back(), "# time\tfront");
+
+    const auto probe = readDat(tempCase.path() / "postProcessing/probe/0/probe.dat");
+    ASSERT_EQ(probe.rows.size(), 4u);
+    EXPECT_EQ(probe.header.back(), "# time\tp(0.5,0.1)\tU_x(0.5,0.1)\tU_y(0.5,0.1)");
+    EXPECT_EQ(probe.rows[0].size(), 4u);
+}
+
+TEST(FunctionObjects, FullPrecisionColumns)
+{
+    TempCase tempCase;
+    auto objects = makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront }\n"),
+                                          tempCase.path(), 0.0, waterAndTank());
+    const auto p = particlesAt<2>({V2(1.0 / 3.0, 0.0)});
+    objects[0]->execute(p, 0.123456789012, 1);
+    objects[0]->finish();
+    std::ifstream in(tempCase.path() / "postProcessing/front/0/front.dat");
+    std::string line, last;
+    while (std::getline(in, line))
+        last = line;
+    EXPECT_EQ(last, "0.123456789\t0.3333333333");
+}
+
+TEST(FunctionObjects, WriteIntervalOnMultiplesOfItself)
+{
+    TempCase tempCase;
+    auto objects =
+        makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront, writeInterval: 0.1 }\n"),
+                               tempCase.path(), 0.0, waterAndTank());
+    const auto p = particlesAt<2>({V2(1, 0)});
+    // The start, then the first step at or past each multiple of 0.1.
+    for (int step = 0; step <= 13; ++step)
+        objects[0]->execute(p, 0.03 * step, step);
+    objects[0]->finish();
+    const auto dat = readDat(tempCase.path() / "postProcessing/front/0/front.dat");
+    std::vector<double> times;
+    for (const auto &row : dat.rows)
+        times.push_back(row[0]);
+    ASSERT_EQ(times.size(), 4u);
+    EXPECT_DOUBLE_EQ(times[0], 0.0);
+    EXPECT_DOUBLE_EQ(times[1], 0.12);
+    EXPECT_DOUBLE_EQ(times[2], 0.21);
+    EXPECT_DOUBLE_EQ(times[3], 0.30);
+}
+
+TEST(FunctionObjects, RestartWritesANewStartTimeFolder)
+{
+    TempCase tempCase;
+    const auto settings = functionsOf("  front: { type: surgeFront }\n");
+    const auto p = particlesAt<2>({V2(1, 0)});
+    {
+        auto first = makeFunctionObjects<2>(settings, tempCase.path(), 0.0, waterAndTank());
+        first[0]->execute(p, 0.0, 0);
+        first[0]->execute(p, 0.05, 1);
+    } // a killed run: no finish(), the lines are on disk already
+    EXPECT_EQ(readDat(tempCase.path() / "postProcessing/front/0/front.dat").rows.size(), 2u);
+    auto second = makeFunctionObjects<2>(settings, tempCase.path(), 0.05, waterAndTank());
+    second[0]->execute(p, 0.05, 1);
+    second[0]->finish();
+    EXPECT_EQ(readDat(tempCase.path() / "postProcessing/front/0/front.dat").rows.size(), 2u);
+    EXPECT_EQ(readDat(tempCase.path() / "postProcessing/front/0.05/front.dat").rows.size(), 1u);
+}
+
+TEST(FunctionObjects, LinesAreOnDiskBeforeFinish)
+{
+    TempCase tempCase;
+    auto objects = makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront }\n"),
+                                          tempCase.path(), 0.0, waterAndTank());
+    objects[0]->execute(particlesAt<2>({V2(1, 0)}), 0.0, 0);
+    EXPECT_EQ(readDat(tempCase.path() / "postProcessing/front/0/front.dat").rows.size(), 1u);
+}
+
+TEST(FunctionObjects, StartTimeNames)
+{
+    EXPECT_EQ(postProcessingTimeName(0.0), "0");
+    EXPECT_EQ(postProcessingTimeName(-0.0), "0");
+    EXPECT_EQ(postProcessingTimeName(0.05), "0.05");
+    EXPECT_EQ(postProcessingTimeName(6.2), "6.2");
+    EXPECT_EQ(postProcessingTimeName(100.0), "100");
+    EXPECT_EQ(postProcessingTimeName(1e-5), "1e-05");
+    EXPECT_EQ(postProcessingTimeName(0.1 + 0.2), "0.30000000000000004");
+}
+
+TEST(FunctionObjects, RegistryNamesEveryType)
+{
+    const auto types = functionObjectTypes();
+    for (const char *type : {"surgeFront", "columnHeight", "ellipse", "fieldStatistics", "probes"})
+        EXPECT_NE(std::find(types.begin(), types.end(), type), types.end()) << type;
+}

@@ -1,0 +1,171 @@
+"""Dam collapse (seed section 5.3.1): surge front Z and residual column height H of marea
+against Martin & Moyce's experiment, in the seed's dimensionless variables
+
+    Time = t sqrt(g/a),   Z/a,   H/a        (a: width = height of the square column)
+
+    python3 plotDamCollapse.py [case]        (default: the current directory)
+
+Reference: the seed's Table 1, experimental columns, from Martin, J. C. & Moyce, W. J. (1952),
+"An experimental study of the collapse of liquid columns on a rigid horizontal plane",
+Phil. Trans. R. Soc. Lond. A 244:312-324 (square column, n^2 = 1), as quoted by Monaghan
+(1994, J. Comput. Phys. 110:399) and Liu & Liu (2003). The table's third row is printed at
+Time 3.20, a misprint: its values (H 0.57, Z 3.22) belong to Time ~2.1 in Martin & Moyce's
+square-column data, so it is plotted at 2.1, marked as such, and not used for the errors.
+
+Z is the furthest fluid along the floor (particles lower than maxHeight = 0.1 a), H the highest
+fluid in a band 0.05 a wide at the left wall. A particle stands for a cell of side dx, so the
+fluid's edge lies dx/2 beyond the last particle centre: Z and H are the furthest particle
+centre plus dx/2 (at t = 0 both are then exactly a). They come from the surgeFront and
+columnHeight function objects (postProcessing/front, postProcessing/height) when the case has
+their output, otherwise from the written time directories (<time>/fluid.vtp).
+
+Writes postProcessing/collapse/collapse.dat (Time, Z/a, H/a) and damCollapse.png.
+"""
+import math
+import os
+import sys
+
+import numpy as np
+
+G = 9.81          # m/s^2
+A = 1.0           # m, width and height of the column (system/particleDict)
+MAX_HEIGHT = 0.1  # m, only fluid lower than this counts for the front
+BAND = 0.05       # m, width of the band at the left wall where H is taken
+
+# Seed Table 1, experiment (Martin & Moyce 1952): (Time, H/a, Z/a).
+EXPERIMENT = [(0.71, 0.90, 1.33), (1.39, 0.76, 2.25)]
+MISPRINTED_ROW = (2.1, 0.57, 3.22)   # printed at Time 3.20 in the seed: see above
+
+
+def case_dx(case):
+    with open(os.path.join(case, "system", "particleDict")) as f:
+        for line in f:
+            key, _, value = line.partition("#")[0].partition(":")
+            if key.strip() == "dx":
+                return float(value)
+    raise SystemExit(f"no dx in {case}/system/particleDict")
+
+
+def read_points(path):
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return vtk_to_numpy(reader.GetOutput().GetPoints().GetData())
+
+
+def time_directories(case):
+    names = []
+    for name in os.listdir(case):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        if os.path.isfile(os.path.join(case, name, "fluid.vtp")):
+            names.append((t, name))
+    return sorted(names)
+
+
+def front_and_height(points):
+    """Furthest particle centre along the floor and highest in the band at the left wall."""
+    low = points[:, 1] < MAX_HEIGHT
+    band = points[:, 0] < BAND
+    front = points[low, 0].max() if low.any() else math.nan
+    height = points[band, 1].max() if band.any() else math.nan
+    return front, height
+
+
+def read_table(path):
+    data = np.loadtxt(path, comments="#", ndmin=2)
+    return data[:, 0], data[:, 1]
+
+
+def collapse(case):
+    """(t, Z, H) in metres, fluid edges (particle centre + dx/2)."""
+    dx = case_dx(case)
+    front_file = os.path.join(case, "postProcessing", "front", "0", "front.dat")
+    height_file = os.path.join(case, "postProcessing", "height", "0", "height.dat")
+    if os.path.isfile(front_file) and os.path.isfile(height_file):
+        t, z = read_table(front_file)
+        th, h = read_table(height_file)
+        h = np.interp(t, th, h)
+        source = "surgeFront and columnHeight function objects"
+    else:
+        t, z, h = [], [], []
+        for time, name in time_directories(case):
+            zi, hi = front_and_height(read_points(os.path.join(case, name, "fluid.vtp")))
+            t.append(time)
+            z.append(zi)
+            h.append(hi)
+        t, z, h = np.array(t), np.array(z), np.array(h)
+        source = "time directories"
+        if len(t) == 0:
+            raise SystemExit(f"{case}: no written time: run ./Allrun first")
+    z = z + 0.5 * dx
+    h = h + 0.5 * dx
+    if t[0] > 0:  # the start: the column, Z = H = a
+        t, z, h = np.r_[0.0, t], np.r_[A, z], np.r_[A, h]
+    return t, z, h, source
+
+
+def errors(t, z, h):
+    """[(Time, H/a, H_exp, error H, Z/a, Z_exp, error Z)] at the experiment's rows."""
+    T = t * math.sqrt(G / A)
+    rows = []
+    for time, h_exp, z_exp in EXPERIMENT:
+        if time > T[-1] + 1e-9:
+            continue
+        hi = np.interp(time, T, h) / A
+        zi = np.interp(time, T, z) / A
+        rows.append((time, hi, h_exp, hi / h_exp - 1, zi, z_exp, zi / z_exp - 1))
+    return rows
+
+
+def main(case):
+    t, z, h, source = collapse(case)
+    T = t * math.sqrt(G / A)
+    os.makedirs(os.path.join(case, "postProcessing", "collapse"), exist_ok=True)
+    with open(os.path.join(case, "postProcessing", "collapse", "collapse.dat"), "w") as out:
+        out.write("# Dam collapse (seed 5.3.1), a = %g m: Time = t sqrt(g/a), front Z/a, column H/a\n" % A)
+        out.write(f"# from the {source}; fluid edges (particle centre + dx/2)\n")
+        out.write("# t Time Z/a H/a\n")
+        for row in zip(t, T, z / A, h / A):
+            out.write(" ".join(f"{v:.6g}" for v in row) + "\n")
+    print(f"Z and H from the {source}, {len(t)} times to Time = {T[-1]:.3f}; "
+          "wrote postProcessing/collapse/collapse.dat")
+    print(f"{'Time':>5s} {'H/a':>6s} {'exp':>5s} {'error':>7s}   {'Z/a':>6s} {'exp':>5s} {'error':>7s}")
+    for time, hi, he, eh, zi, ze, ez in errors(t, z, h):
+        print(f"{time:5.2f} {hi:6.3f} {he:5.2f} {100 * eh:+6.1f}%   {zi:6.3f} {ze:5.2f} {100 * ez:+6.1f}%")
+    time, h_exp, z_exp = MISPRINTED_ROW
+    if T[-1] >= time:
+        print(f"{time:5.2f} {np.interp(time, T, h) / A:6.3f} {h_exp:5.2f}           "
+              f"{np.interp(time, T, z) / A:6.3f} {z_exp:5.2f}   (seed's row printed at 3.20)")
+
+    try:
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("skipping damCollapse.png: matplotlib is missing (install python3-matplotlib)")
+        return
+    fig, ax = plt.subplots(figsize=(7, 5))
+    ax.plot(T, z / A, "b-", label="marea: Z/a (surge front)")
+    ax.plot(T, h / A, "r-", label="marea: H/a (column height)")
+    ex = np.array(EXPERIMENT)
+    ax.plot(ex[:, 0], ex[:, 2], "bo", label="Martin & Moyce (1952): Z/a")
+    ax.plot(ex[:, 0], ex[:, 1], "rs", label="Martin & Moyce (1952): H/a")
+    time, h_exp, z_exp = MISPRINTED_ROW
+    ax.plot([time], [z_exp], "bo", mfc="none")
+    ax.plot([time], [h_exp], "rs", mfc="none",
+            label="seed's row printed at Time 3.20, plotted at 2.1")
+    ax.set_xlabel(r"Time = t $\sqrt{g/a}$")
+    ax.set_ylabel("Z/a, H/a")
+    ax.set_title(f"Dam collapse (seed 5.3.1), a = {A:g} m, dx = {case_dx(case):g} m")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(case, "damCollapse.png"), dpi=120)
+    print("wrote damCollapse.png")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else ".")
