@@ -5,7 +5,8 @@ include(GoogleTest)
 function(marea_add_unit_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE marea marea_warnings GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  # One OpenMP thread: ctest runs tests side by side on the machine's cores.
+  gtest_discover_tests(${name} PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
 endfunction()
 
 foreach(module core io geometry particles neighbours sph time functionObjects)

@@ -58,6 +58,15 @@ CaseSetup readCase(const std::filesystem::path& caseDir, int dimension, const Ov
                              "the Morris viscosity in system/sphSchemes needs a viscosity nu > 0 (or mu)",
                              "add nu: 1e-6 (water), or choose viscosity type artificial or none");
     }
+    if (c.schemes.energy == EnergyModel::conduction) {
+        if (!c.physics.Cv || !c.physics.k)
+            throw InputError("constant/physicalProperties", 0, !c.physics.Cv ? "Cv" : "k",
+                             "heat conduction (energy: { type: conduction } in system/sphSchemes) needs Cv and k",
+                             "add Cv: 4181.3 and k: 0.58 (water), or set energy type none");
+        if (!c.T)
+            throw InputError("0/T", 0, "", "heat conduction needs an initial temperature field 0/T",
+                             "write 0/T with internalField: uniform 20, and the wall temperatures under regions");
+    }
     return c;
 }
 

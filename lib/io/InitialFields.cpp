@@ -7,7 +7,7 @@ namespace marea {
 namespace {
 
 FieldValue parseScalarForm(const Dictionary& dict, const std::string& key, const std::string& text,
-                           int components, bool allowHydrostatic)
+                           int components, bool allowHydrostatic, bool allowAdiabatic)
 {
     FieldValue v;
     v.source = dict.file() + ": " + (dict.path().empty() ? key : dict.path() + "." + key);
@@ -20,6 +20,12 @@ FieldValue parseScalarForm(const Dictionary& dict, const std::string& key, const
     if (word == "hydrostatic") {
         if (!allowHydrostatic) dict.fail(key, "'hydrostatic' is only valid in 0/p", "write " + expected);
         v.kind = FieldValue::Kind::hydrostatic;
+        return v;
+    }
+    if (word == "adiabatic") {
+        if (!allowAdiabatic || key == "internalField")
+            dict.fail(key, "'adiabatic' is only valid for wall regions in 0/T", "write " + expected);
+        v.kind = FieldValue::Kind::adiabatic;
         return v;
     }
     if (word == "uniform") {
@@ -42,7 +48,8 @@ FieldValue parseScalarForm(const Dictionary& dict, const std::string& key, const
               "write " + expected + (allowHydrostatic ? " or 'hydrostatic'" : ""));
 }
 
-FieldValue parseValue(const Dictionary& dict, const std::string& key, int components, bool allowHydrostatic)
+FieldValue parseValue(const Dictionary& dict, const std::string& key, int components, bool allowHydrostatic,
+                      bool allowAdiabatic)
 {
     if (dict.isDict(key)) {
         const Dictionary form = dict.subDict(key);
@@ -57,9 +64,9 @@ FieldValue parseValue(const Dictionary& dict, const std::string& key, int compon
         } else {
             text = "expression " + form.getString("expression");
         }
-        return parseScalarForm(dict, key, text, components, allowHydrostatic);
+        return parseScalarForm(dict, key, text, components, allowHydrostatic, allowAdiabatic);
     }
-    return parseScalarForm(dict, key, dict.getString(key), components, allowHydrostatic);
+    return parseScalarForm(dict, key, dict.getString(key), components, allowHydrostatic, allowAdiabatic);
 }
 
 } // namespace
@@ -77,10 +84,10 @@ std::optional<FieldSpec> readInitialField(const std::filesystem::path& caseDir, 
     spec.components = components;
     spec.file = "0/" + name;
     if (dict.has("internalField"))
-        spec.internalField = parseValue(dict, "internalField", components, allowHydrostatic);
+        spec.internalField = parseValue(dict, "internalField", components, allowHydrostatic, name == "T");
     if (auto regions = dict.optionalSubDict("regions")) {
         for (const auto& region : regions->keys()) {
-            spec.regions[region] = parseValue(*regions, region, components, allowHydrostatic);
+            spec.regions[region] = parseValue(*regions, region, components, allowHydrostatic, name == "T");
             spec.regionLines[region] = regions->lineOf(region);
         }
     }

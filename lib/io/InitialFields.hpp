@@ -3,6 +3,8 @@
 //   internalField: uniform (0 0)                # the fluid's value
 //   internalField: expression 10*x, -10*y       # muParser, of x, y, z (one per component)
 //   internalField: hydrostatic                  # 0/p only: rho0 |g| depth below the top
+//   regions: { side: adiabatic }                # 0/T only, wall regions: no heat flux
+// A wall region with a temperature in 0/T is held at it; one without is adiabatic.
 //   regions:                                    # per region (fluid or wall), replaces it
 //     lid: uniform (1e-3 0)
 // A map form { uniform: (0 0) } or { expression: "10*x, -10*y" } is accepted too.
@@ -17,7 +19,7 @@
 namespace marea {
 
 struct FieldValue {
-    enum class Kind { uniform, expression, hydrostatic };
+    enum class Kind { uniform, expression, hydrostatic, adiabatic };
     Kind kind = Kind::uniform;
     std::vector<double> numbers;   // uniform
     std::string expression;        // expression

@@ -8,8 +8,16 @@ namespace {
 
 void readDensity(const Dictionary& d, SchemeSettings& s)
 {
-    d.allowOnly({"equation", "filter"});
+    d.allowOnly({"equation", "filter", "diffusion"});
     d.getChoice("equation", {"continuity"}, "continuity");
+    if (auto diffusion = d.optionalSubDict("diffusion")) {
+        diffusion->allowOnly({"type", "delta"});
+        const std::string type = diffusion->getChoice("type", {"none", "molteniColagrossi", "fourtakas"});
+        s.diffusion = type == "none"                ? DiffusionModel::none
+                      : type == "molteniColagrossi" ? DiffusionModel::molteniColagrossi
+                                                    : DiffusionModel::fourtakas;
+        s.diffusionDelta = diffusion->getNumber("delta", 0.1, Range::between(0.0, 1.0));
+    }
     if (auto filter = d.optionalSubDict("filter")) {
         filter->allowOnly({"type", "every"});
         s.densityFilter = filter->getChoice("type", {"none", "shepard"}) == "shepard"
@@ -52,7 +60,7 @@ void readWalls(const Dictionary& d, SchemeSettings& s)
 
 SchemeSettings parseSphSchemes(const Dictionary& dict)
 {
-    dict.allowOnly({"kernel", "density", "viscosity", "walls", "xsph", "integrator"});
+    dict.allowOnly({"kernel", "density", "viscosity", "walls", "xsph", "energy", "integrator"});
     SchemeSettings s;
     if (auto kernel = dict.optionalSubDict("kernel")) {
         kernel->allowOnly({"type"});
@@ -65,9 +73,19 @@ SchemeSettings parseSphSchemes(const Dictionary& dict)
         xsph->allowOnly({"epsilon"});
         s.xsphEpsilon = xsph->getNumber("epsilon", Range::between(0.0, 1.0));
     }
+    if (auto energy = dict.optionalSubDict("energy")) {
+        energy->allowOnly({"type"});
+        s.energy = energy->getChoice("type", {"none", "conduction"}) == "conduction" ? EnergyModel::conduction
+                                                                                    : EnergyModel::none;
+    }
     if (auto integrator = dict.optionalSubDict("integrator")) {
-        integrator->allowOnly({"type"});
-        integrator->getChoice("type", {"predictorCorrector"});
+        const std::string type = integrator->getChoice("type", {"predictorCorrector", "symplectic", "verlet"});
+        integrator->allowOnly(type == "verlet" ? std::vector<std::string>{"type", "correctEvery"}
+                                               : std::vector<std::string>{"type"});
+        s.integrator = type == "predictorCorrector" ? IntegratorType::predictorCorrector
+                       : type == "symplectic"       ? IntegratorType::symplectic
+                                                    : IntegratorType::verlet;
+        s.verletCorrectEvery = integrator->getInteger("correctEvery", 40, {1.0, 1e9});
     }
     return s;
 }

@@ -13,20 +13,26 @@ enum class DensityEquation { continuity };
 enum class DensityFilter { none, shepard };
 enum class ViscosityModel { none, morris, artificial, morrisArtificial };
 enum class WallModel { virtualRepulsive, virtualOnly, repulsiveOnly, adami };
-enum class IntegratorType { predictorCorrector };
+enum class DiffusionModel { none, molteniColagrossi, fourtakas };
+enum class EnergyModel { none, conduction };
+enum class IntegratorType { predictorCorrector, symplectic, verlet };
 
 struct SchemeSettings {
     std::string kernel = "cubicSpline";
     DensityEquation densityEquation = DensityEquation::continuity;
     DensityFilter densityFilter = DensityFilter::none;
     int filterEvery = 30; // the seed applies Shepard every 30 steps
+    DiffusionModel diffusion = DiffusionModel::none;
+    double diffusionDelta = 0.1;
     ViscosityModel viscosity = ViscosityModel::artificial;
     double alpha = 0.1;   // Monaghan artificial viscosity, linear term
     double beta = 0.0;    // quadratic term
     WallModel walls = WallModel::virtualRepulsive;
     double repulsiveCoefficient = 0.02; // eq. 37: Gamma = coefficient c0^2 / y ...
     double xsphEpsilon = 0.0;           // eq. 32; 0 switches XSPH off
+    EnergyModel energy = EnergyModel::none;
     IntegratorType integrator = IntegratorType::predictorCorrector;
+    int verletCorrectEvery = 40; // DualSPHysics' VerletSteps
 };
 
 SchemeSettings readSphSchemes(const std::filesystem::path& caseDir,

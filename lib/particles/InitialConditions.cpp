@@ -123,8 +123,12 @@ void applyInitialFields(ParticleSet<Dim>& p, const InitialFieldSet& fields, cons
     if (fields.T) {
         p.temperature.assign(p.size(), 0.0);
         const auto sources = valuePerParticle(p, *fields.T);
-        for (std::size_t i = 0; i < p.size(); ++i)
-            if (sources[i]) p.temperature[i] = valueAt<Dim>(*sources[i], p.position[i], 1, parsed)[0];
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const FieldValue* v = sources[i];
+            // An adiabatic wall carries the fluid's start value only for the look of the output.
+            if (v && v->kind == FieldValue::Kind::adiabatic) v = fields.T->internalField ? &*fields.T->internalField : nullptr;
+            if (v) p.temperature[i] = valueAt<Dim>(*v, p.position[i], 1, parsed)[0];
+        }
     }
 }
 

@@ -16,13 +16,12 @@
 
 namespace marea {
 
-// wallViscousVelocity: the velocity each wall particle shows in the viscous term (its own,
-// or the no-slip mirror of the generalised wall), indexed from the first wall particle.
 template <int Dim, class Kernel, class Visc>
 void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel,
-                  const PairModel<Dim>& model, const std::vector<Vector<Dim>>& wallViscousVelocity,
-                  RateFields<Dim>& out)
+                  const PairModel<Dim>& model, const WallFields<Dim>& walls, RateFields<Dim>& out)
 {
+    const bool conduction = model.conduction && !p.temperature.empty();
+    const double eta2 = model.viscosity.eta2;
     const double radius2 = kernel.radius() * kernel.radius();
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
     const std::ptrdiff_t nFluid = static_cast<std::ptrdiff_t>(p.fluidCount);
@@ -37,7 +36,8 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
         const double pOverRho2i = p.pressure[i] / (rhoi * rhoi);
         Vector<Dim> acc = Vector<Dim>::Zero();
         Vector<Dim> xsph = Vector<Dim>::Zero();
-        double divergence = 0.0;
+        double divergence = 0.0, diffusion = 0.0, heating = 0.0;
+        const double Ti = conduction ? p.temperature[i] : 0.0;
 
         cells.forEachCandidate(xi, [&](std::size_t j, const Vector<Dim>& shift) {
             const Vector<Dim> rij = xi - (p.position[j] + shift);
@@ -56,10 +56,21 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
                 const double pi = fluidNeighbour ? pOverRho2i : std::max(pOverRho2i, 0.0);
                 acc -= (mj * (pi + p.pressure[j] / (rhoj * rhoj))) * gradW;
                 const Vector<Dim> vijViscous =
-                    fluidNeighbour ? vij : Vector<Dim>(vi - wallViscousVelocity[j - p.fluidCount]);
+                    fluidNeighbour ? vij : Vector<Dim>(vi - walls.viscousVelocity[j - p.fluidCount]);
                 acc += Visc::term(model.viscosity, mj, rhoi, rhoj, rij, r2, vijViscous, gradW);
                 if (fluidNeighbour && model.xsphEpsilon > 0.0)
                     xsph -= (mj / rhoj * kernel.value(r)) * vij;
+                const double rDotGrad = rij.dot(gradW); // r W'(r) < 0
+                if (fluidNeighbour && model.diffusion != DensityDiffusion::none) {
+                    double difference = rhoj - rhoi;
+                    if (model.diffusion == DensityDiffusion::fourtakas) {
+                        const double hydrostatic = model.rho0 * model.gravity.dot(-rij); // rho0 g . x_ji
+                        difference -= model.rho0 * (std::pow(1.0 + hydrostatic / model.eosB, 1.0 / model.eosGamma) - 1.0);
+                    }
+                    diffusion -= 2.0 * difference * rDotGrad / (r2 + eta2) * (mj / rhoj);
+                }
+                if (conduction && (fluidNeighbour || walls.conducts[j - p.fluidCount]))
+                    heating += mj / (rhoi * rhoj) * (Ti - p.temperature[j]) * rDotGrad / (r2 + eta2);
             }
             if (!fluidNeighbour && model.repulsiveWalls) {
                 const Vector<Dim>& nj = p.normal[j];
@@ -71,7 +82,8 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
 
         acc += model.gravity;
         out.acceleration[i] = acc;
-        out.densityRate[i] = rhoi * divergence;
+        out.densityRate[i] = rhoi * divergence + model.diffusionScale * diffusion;
+        out.temperatureRate[i] = model.conductionScale * heating;
         out.xsph[i] = model.xsphEpsilon * xsph;
         maxAcceleration = std::max(maxAcceleration, acc.norm());
     }
@@ -83,6 +95,7 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
         const std::size_t i = static_cast<std::size_t>(ii);
         out.acceleration[i].setZero();
         out.xsph[i].setZero();
+        out.temperatureRate[i] = 0.0;
         if (!model.wallsInSums || !model.wallContinuity) {
             out.densityRate[i] = 0.0;
             continue;

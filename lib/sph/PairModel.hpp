@@ -4,7 +4,17 @@
 #include "sph/RepulsiveWallForce.hpp"
 #include "sph/Viscosity.hpp"
 
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
 namespace marea {
+
+// Density diffusion (delta-SPH) added to the continuity equation of fluid-fluid pairs:
+//   D_i = delta h c0 sum_j psi_ji . grad_i W_ij V_j,  psi_ji = 2 (rho_j - rho_i - rhoH_ji) x_ji / (r^2 + eta^2)
+// Molteni & Colagrossi (2009): rhoH = 0. Fourtakas et al. (2019): rhoH_ji is the hydrostatic
+// density difference between j and i, so that diffusion leaves a fluid at rest in balance.
+enum class DensityDiffusion { none, molteniColagrossi, fourtakas };
 
 template <int Dim>
 struct PairModel {
@@ -15,6 +25,24 @@ struct PairModel {
     bool wallContinuity = true;  // wall density follows continuity (else set by the wall model)
     double xsphEpsilon = 0.0;
     Vector<Dim> gravity = Vector<Dim>::Zero();
+
+    DensityDiffusion diffusion = DensityDiffusion::none;
+    double diffusionScale = 0.0; // delta h c0
+    double rho0 = 1000.0;        // hydrostatic density difference rho0 ((1 + rho0 g.x_ji / B)^(1/gamma) - 1)
+    double eosB = 1.0;
+    double eosGamma = 1.0;
+
+    // Heat conduction (Cleary & Monaghan 1999; seed eq. 30, divided by r^2 + 0.01 h^2):
+    //   dT_i/dt = 1/Cv sum_j 4 m_j/(rho_i rho_j) k_i k_j/(k_i + k_j) (T_i - T_j) r_ij . grad_i W / (r^2 + eta^2)
+    bool conduction = false;
+    double conductionScale = 0.0; // 4 (k k/(k + k)) / Cv = 2 k / Cv for one fluid
+};
+
+// What the pair loop needs to know of each wall particle, indexed from the first wall one.
+template <int Dim>
+struct WallFields {
+    std::vector<Vector<Dim>> viscousVelocity; // its own, or the no-slip mirror of the generalised wall
+    std::vector<std::uint8_t> conducts;       // 1: fixed temperature, 0: adiabatic
 };
 
 template <int Dim>
@@ -22,6 +50,7 @@ struct RateFields {
     std::vector<Vector<Dim>> acceleration; // dv/dt, zero for walls
     std::vector<double> densityRate;       // drho/dt
     std::vector<Vector<Dim>> xsph;         // XSPH velocity correction (eq. 32), fluid only
+    std::vector<double> temperatureRate;   // dT/dt with conduction
     double maxAcceleration = 0.0;          // over fluid particles, for the force criterion
 
     void resize(std::size_t n)
@@ -29,6 +58,7 @@ struct RateFields {
         acceleration.assign(n, Vector<Dim>::Zero());
         densityRate.assign(n, 0.0);
         xsph.assign(n, Vector<Dim>::Zero());
+        temperatureRate.assign(n, 0.0);
     }
 };
 

@@ -1,5 +1,6 @@
 #include "time/Simulation.hpp"
 
+#include "functionObjects/FunctionObjects.hpp"
 #include "io/TimeName.hpp"
 #include "particles/ParticleSetIO.hpp"
 #include "sph/FluidRates.hpp"
@@ -29,6 +30,40 @@ AnyViscosity makeViscosity(ViscosityModel m)
     case ViscosityModel::morrisArtificial: return MorrisArtificialViscosity{};
     }
     return NoViscosity{};
+}
+
+template <int Dim>
+std::variant<PredictorCorrector<Dim>, Symplectic<Dim>, Verlet<Dim>> makeIntegrator(const SchemeSettings& s)
+{
+    switch (s.integrator) {
+    case IntegratorType::symplectic: return Symplectic<Dim>{};
+    case IntegratorType::verlet: return Verlet<Dim>{s.verletCorrectEvery};
+    case IntegratorType::predictorCorrector: break;
+    }
+    return PredictorCorrector<Dim>{};
+}
+
+const char* integratorName(IntegratorType t)
+{
+    switch (t) {
+    case IntegratorType::predictorCorrector: return "predictor-corrector (Monaghan 1989)";
+    case IntegratorType::symplectic: return "symplectic position Verlet";
+    case IntegratorType::verlet: return "Verlet with a corrective step";
+    }
+    return "";
+}
+
+// Wall particles hold a fixed temperature when their region has one in 0/T; else adiabatic.
+template <int Dim>
+std::vector<std::uint8_t> conductingWalls(const ParticleSet<Dim>& p, const std::optional<FieldSpec>& T)
+{
+    std::vector<std::uint8_t> conducts(p.wallCount(), 0);
+    if (!T) return conducts;
+    for (std::size_t i = p.fluidCount; i < p.size(); ++i) {
+        const auto it = T->regions.find(p.regions[static_cast<std::size_t>(p.region[i])].name);
+        conducts[i - p.fluidCount] = it != T->regions.end() && it->second.kind != FieldValue::Kind::adiabatic;
+    }
+    return conducts;
 }
 
 template <int Dim>
@@ -86,7 +121,8 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
       viscosity_(makeViscosity(setup.schemes.viscosity)), eos_(makeEquationOfState(setup.physics)),
       cells_(domainMin_, domainMax_, std::visit([](const auto& k) { return k.radius(); }, kernel_),
              periodicAxes<Dim>(domain)),
-      time_(startTime), step_(startStep), deltaT_(setup.control.deltaT)
+      integrator_(makeIntegrator<Dim>(setup.schemes)), time_(startTime), step_(startStep),
+      deltaT_(setup.control.deltaT)
 {
     const auto& s = setup.schemes;
     const auto& phys = setup.physics;
@@ -98,14 +134,27 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
     model_.wallContinuity = s.walls != WallModel::adami;
     model_.xsphEpsilon = s.xsphEpsilon;
     model_.gravity = toVector<Dim>(setup.gravity);
+    model_.diffusion = s.diffusion == DiffusionModel::none                ? DensityDiffusion::none
+                       : s.diffusion == DiffusionModel::molteniColagrossi ? DensityDiffusion::molteniColagrossi
+                                                                          : DensityDiffusion::fourtakas;
+    model_.diffusionScale = s.diffusionDelta * h * phys.c0;
+    model_.rho0 = phys.rho0;
+    model_.eosB = phys.eos == EquationOfStateType::tait ? phys.c0 * phys.c0 * phys.rho0 / phys.gamma
+                                                        : phys.c0 * phys.c0 * phys.rho0;
+    model_.eosGamma = phys.eos == EquationOfStateType::tait ? phys.gamma : 1.0;
+    model_.conduction = s.energy == EnergyModel::conduction;
+    if (model_.conduction) model_.conductionScale = 2.0 * *phys.k / *phys.Cv;
     stepInputs_ = {setup.control.maxCo, h, phys.c0,
                    s.viscosity == ViscosityModel::morris || s.viscosity == ViscosityModel::morrisArtificial ? phys.nu : 0.0,
                    setup.control.maxDeltaT};
     rates_.resize(particles_.size());
-    wallViscousVelocity_.assign(particles_.velocity.begin() + static_cast<std::ptrdiff_t>(particles_.fluidCount),
-                                particles_.velocity.end());
+    walls_.viscousVelocity.assign(particles_.velocity.begin() + static_cast<std::ptrdiff_t>(particles_.fluidCount),
+                                  particles_.velocity.end());
+    walls_.conducts = conductingWalls(particles_, setup.T);
     if (freshStart && model_.wallContinuity && model_.wallsInSums) initialiseWallDensity();
     updatePressure();
+    // Validated (and their files opened) only once everything else is known to be good.
+    functions_ = makeFunctionObjects<Dim>(setup.control.functions, setup.caseDir, startTime, particles_.regions);
 }
 
 template <int Dim>
@@ -186,7 +235,7 @@ void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
     if (setup_.schemes.walls == WallModel::adami) {
         std::visit(
             [&](const auto& kernel, const auto& eos) {
-                updateGeneralisedWalls(particles_, cells_, kernel, eos, model_.gravity, wallViscousVelocity_);
+                updateGeneralisedWalls(particles_, cells_, kernel, eos, model_.gravity, walls_.viscousVelocity);
             },
             kernel_, eos_);
     }
@@ -194,7 +243,7 @@ void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
         [&](const auto& kernel, const auto& viscosity) {
             using Visc = std::decay_t<decltype(viscosity)>;
             computeRates<Dim, std::decay_t<decltype(kernel)>, Visc>(particles_, cells_, kernel, model_,
-                                                                     wallViscousVelocity_, rates);
+                                                                     walls_, rates);
         },
         kernel_, viscosity_);
 }
@@ -241,7 +290,14 @@ void Simulation<Dim>::printHeader(std::ostream& log) const
                s.densityFilter == DensityFilter::shepard ? fmt::format(" + Shepard every {} steps", s.filterEvery) : "",
                viscosityName(s.viscosity), wallName(s.walls),
                s.xsphEpsilon > 0.0 ? fmt::format(", XSPH epsilon {}", s.xsphEpsilon) : "");
-    fmt::print(log, "Integrator  : predictor-corrector, maxCo {}\n\n", setup_.control.maxCo);
+    if (s.diffusion != DiffusionModel::none)
+        fmt::print(log, "Diffusion   : delta-SPH {}, delta {}\n",
+                   s.diffusion == DiffusionModel::fourtakas ? "Fourtakas et al. 2019" : "Molteni & Colagrossi 2009",
+                   s.diffusionDelta);
+    if (s.energy == EnergyModel::conduction)
+        fmt::print(log, "Energy      : heat conduction (Cleary & Monaghan 1999), Cv {}, k {}\n", *setup_.physics.Cv,
+                   *setup_.physics.k);
+    fmt::print(log, "Integrator  : {}, maxCo {}\n\n", integratorName(s.integrator), setup_.control.maxCo);
 }
 
 template <int Dim>
@@ -254,6 +310,7 @@ RunSummary Simulation<Dim>::run(std::ostream& log)
     WriteSchedule schedule(control, time_, 0.0);
     evaluateRates(rates_);
 
+    for (auto& f : functions_) f->execute(particles_, time_, step_);
     fmt::print(log, "Starting time loop\n\n");
     double lastReport = -1.0;
     const double span = control.endTime - time_;
@@ -269,8 +326,11 @@ RunSummary Simulation<Dim>::run(std::ostream& log)
             criterion_ = choice.criterion;
         }
         double dt = schedule.limit(time_, deltaT_);
-        integrator_.step(particles_, dt, setup_.physics.rho0, rates_,
-                         [&](RateFields<Dim>& r) { evaluateRates(r); });
+        std::visit(
+            [&](auto& integrator) {
+                integrator.step(particles_, dt, setup_.physics.rho0, rates_, [&](RateFields<Dim>& r) { evaluateRates(r); });
+            },
+            integrator_);
         ++step_;
         time_ += dt;
         if (std::fabs(time_ - control.endTime) <= endTolerance) time_ = control.endTime;
@@ -281,6 +341,7 @@ RunSummary Simulation<Dim>::run(std::ostream& log)
         }
         evaluateRates(rates_);
         checkParticles();
+        for (auto& f : functions_) f->execute(particles_, time_, step_);
 
         const double clock = secondsSince(wallStart);
         const bool writeNow = schedule.due(time_, step_, clock);
@@ -298,6 +359,7 @@ RunSummary Simulation<Dim>::run(std::ostream& log)
     if (control.stopAt != StopAt::noWriteNow && lastWrittenTime_ != time_ && time_ > startTime) write(log);
     if (control.stopAt == StopAt::writeNow && time_ == startTime) write(log);
 
+    for (auto& f : functions_) f->finish();
     RunSummary summary{time_, step_ - firstStep, writes_, secondsSince(wallStart)};
     fmt::print(log, "\nExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", summary.wallSeconds, summary.wallSeconds);
     fmt::print(log, "{} steps, {:.3g} particle-steps/s\n\nEnd\n", summary.steps,

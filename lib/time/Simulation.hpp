@@ -1,6 +1,7 @@
 #pragma once
 // The WCSPH run of one case: the time loop, the formulation chosen once at start, the
 // writing of time directories. Applications only build it and call run().
+#include "functionObjects/FunctionObject.hpp"
 #include "io/CaseSetup.hpp"
 #include "io/TimeDirectoryWriter.hpp"
 #include "neighbours/CellList.hpp"
@@ -9,9 +10,12 @@
 #include "sph/KernelRegistry.hpp"
 #include "sph/PairModel.hpp"
 #include "time/PredictorCorrector.hpp"
+#include "time/Symplectic.hpp"
+#include "time/Verlet.hpp"
 #include "time/TimeStepControl.hpp"
 
 #include <iosfwd>
+#include <memory>
 #include <optional>
 
 namespace marea {
@@ -58,15 +62,16 @@ private:
     PairModel<Dim> model_;
     CellList<Dim> cells_;
     RateFields<Dim> rates_;
-    PredictorCorrector<Dim> integrator_;
+    std::variant<PredictorCorrector<Dim>, Symplectic<Dim>, Verlet<Dim>> integrator_;
     TimeStepInputs stepInputs_;
     std::vector<double> scratch_;
-    std::vector<Vector<Dim>> wallViscousVelocity_; // per wall particle, for the viscous term
+    WallFields<Dim> walls_;
     double time_;
     long long step_;
     double deltaT_;
     const char* criterion_ = "deltaT";
     std::optional<TimeDirectoryWriter> writer_;
+    std::vector<std::unique_ptr<FunctionObject<Dim>>> functions_;
     int writes_ = 0;
     double lastWrittenTime_ = -1.0;
 };

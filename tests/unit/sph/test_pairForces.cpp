@@ -59,8 +59,8 @@ void checkMomentum(const std::string& kernelName)
             model.gravity = Vector<Dim>::Zero();
             RateFields<Dim> rates;
             rates.resize(p.size());
-            const std::vector<Vector<Dim>> noWallVelocity;
-            computeRates<Dim, std::decay_t<decltype(kernel)>, Visc>(p, cells, kernel, model, noWallVelocity, rates);
+            const WallFields<Dim> noWalls;
+            computeRates<Dim, std::decay_t<decltype(kernel)>, Visc>(p, cells, kernel, model, noWalls, rates);
             Vector<Dim> total = Vector<Dim>::Zero();
             double scale = 0.0;
             for (std::size_t i = 0; i < p.size(); ++i) {
@@ -117,7 +117,7 @@ TEST(PairForces, UniformStateAtRestHasNoInteriorForce)
     PairModel<2> model;
     RateFields<2> rates;
     rates.resize(p.size());
-    computeRates<2, CubicSpline<2>, NoViscosity>(p, cells, kernel, model, {}, rates);
+    computeRates<2, CubicSpline<2>, NoViscosity>(p, cells, kernel, model, WallFields<2>{}, rates);
     const std::size_t centre = 10 * 20 + 10;
     EXPECT_LT(rates.acceleration[centre].norm(), 1e-10);
     EXPECT_NEAR(rates.densityRate[centre], 0.0, 1e-12);

@@ -1,0 +1,47 @@
+#pragma once
+// Symplectic position-Verlet, as in DualSPHysics (Leimkuhler et al. 1996; Parshikov 2000):
+//   x^{n+1/2} = x^n + dt/2 (v^n + xsph),  v^{n+1/2} = v^n + dt/2 a^n,  rho^{n+1/2} = rho^n + dt/2 D^n
+//   v^{n+1} = v^n + dt a^{n+1/2},  x^{n+1} = x^{n+1/2} + dt/2 (v^{n+1} + xsph),
+//   rho^{n+1} = rho^n (2 - eps)/(2 + eps),  eps = -D^{n+1/2}/rho^{n+1/2} dt.
+// Second order and time reversible; one rate evaluation inside the step.
+#include "time/StepState.hpp"
+
+namespace marea {
+
+template <int Dim>
+class Symplectic {
+public:
+    template <class Evaluate>
+    void step(ParticleSet<Dim>& p, double dt, double wallDensityFloor, RateFields<Dim>& rates, Evaluate&& evaluate)
+    {
+        start_.save(p);
+        const std::ptrdiff_t nFluid = static_cast<std::ptrdiff_t>(p.fluidCount);
+        const bool thermal = !p.temperature.empty();
+        const double half = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t ii = 0; ii < nFluid; ++ii) {
+            const std::size_t i = static_cast<std::size_t>(ii);
+            p.position[i] += half * (p.velocity[i] + rates.xsph[i]);
+            p.velocity[i] += half * rates.acceleration[i];
+            p.density[i] += half * rates.densityRate[i];
+            if (thermal) p.temperature[i] += half * rates.temperatureRate[i];
+        }
+        advanceWallDensity(p, start_, half, rates, wallDensityFloor);
+        evaluate(rates);
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t ii = 0; ii < nFluid; ++ii) {
+            const std::size_t i = static_cast<std::size_t>(ii);
+            p.velocity[i] = start_.velocity[i] + dt * rates.acceleration[i];
+            p.position[i] += half * (p.velocity[i] + rates.xsph[i]);
+            const double eps = -rates.densityRate[i] / p.density[i] * dt;
+            p.density[i] = start_.density[i] * (2.0 - eps) / (2.0 + eps);
+            if (thermal) p.temperature[i] = start_.temperature[i] + dt * rates.temperatureRate[i];
+        }
+        advanceWallDensity(p, start_, dt, rates, wallDensityFloor);
+    }
+
+private:
+    StepState<Dim> start_;
+};
+
+} // namespace marea

@@ -1,0 +1,43 @@
+#pragma once
+// Verlet as in DualSPHysics (Monaghan 1989 form): one rate evaluation per step,
+//   v^{n+1} = v^{n-1} + 2 dt a^n,  x^{n+1} = x^n + dt (v^n + xsph) + dt^2/2 a^n,
+//   rho^{n+1} = rho^{n-1} + 2 dt D^n,
+// and every `correctEvery` steps a first-order step v^{n+1} = v^n + dt a^n (rho alike)
+// that keeps the two interleaved solutions from drifting apart.
+#include "time/StepState.hpp"
+
+namespace marea {
+
+template <int Dim>
+class Verlet {
+public:
+    explicit Verlet(int correctEvery) : correctEvery_(correctEvery) {}
+
+    template <class Evaluate>
+    void step(ParticleSet<Dim>& p, double dt, double wallDensityFloor, RateFields<Dim>& rates, Evaluate&&)
+    {
+        const bool correct = previous_.velocity.size() != p.size() || ++steps_ % correctEvery_ == 0;
+        current_.save(p);
+        const StepState<Dim>& base = correct ? current_ : previous_;
+        const double span = correct ? dt : 2.0 * dt;
+        const std::ptrdiff_t nFluid = static_cast<std::ptrdiff_t>(p.fluidCount);
+        const bool thermal = !p.temperature.empty();
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t ii = 0; ii < nFluid; ++ii) {
+            const std::size_t i = static_cast<std::size_t>(ii);
+            p.position[i] += dt * (p.velocity[i] + rates.xsph[i]) + (0.5 * dt * dt) * rates.acceleration[i];
+            p.velocity[i] = base.velocity[i] + span * rates.acceleration[i];
+            p.density[i] = base.density[i] + span * rates.densityRate[i];
+            if (thermal) p.temperature[i] = base.temperature[i] + span * rates.temperatureRate[i];
+        }
+        advanceWallDensity(p, base, span, rates, wallDensityFloor);
+        std::swap(previous_, current_);
+    }
+
+private:
+    int correctEvery_;
+    long long steps_ = 0;
+    StepState<Dim> previous_, current_;
+};
+
+} // namespace marea

@@ -1,0 +1,62 @@
+"""The circular-patch tutorial (seed 5.3.2) at half its resolution (dx = 0.025 m, 5,000
+particles, PySPH's elliptical-drop spacing) to t = 0.076 s, for the seed's three formulations
+(Euler, classic SPH with artificial viscosity, WCSPH with Morris's viscosity): the semi-major
+axis against the exact ellipse of Monaghan (1994), integrated in the tutorial's
+plotCircularPatch.py; no particle leaves the domain; the fluid mass is conserved exactly."""
+import os
+import sys
+
+import numpy as np
+from mareaCase import SOURCE_DIR, check, prepare, read_state, run, time_directories
+
+sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "circularPatch"))
+import plotCircularPatch as patch  # noqa: E402  (the tutorial's exact solution and measure)
+
+# |a/a_exact - 1| at t = 0.076 s. At the tutorial's dx = 0.0125 m all three are within 0.5%;
+# at dx = 0.025 m they are measured in the tutorials' README.
+TOLERANCE = 0.01
+FORMULATIONS = {
+    "euler": [],
+    "classicSPH": ["-set", "sphSchemes/viscosity/type=artificial",
+                   "-set", "sphSchemes/viscosity/alpha=0.1", "-set", "sphSchemes/viscosity/beta=0"],
+    "WCSPH": ["-set", "sphSchemes/viscosity/type=morris"],
+}
+
+
+def edit(path, old, new):
+    with open(path) as f:
+        text = f.read()
+    assert old in text, f"{old!r} not in {path}"
+    with open(path, "w") as f:
+        f.write(text.replace(old, new))
+
+
+for name, overrides in FORMULATIONS.items():
+    case = prepare("tutorials/circularPatch", f"circularPatch_{name}")
+    edit(f"{case}/system/particleDict", "dx:        0.0125", "dx:        0.025")
+    run("genParticles", case)
+    run("wcsph", case, *overrides)
+    times = time_directories(case)
+    check(times[-1] == "0.076", f"{name}: ran to t = 0.076 s")
+
+    mass0 = None
+    for t in times:
+        s = read_state(f"{case}/{t}/state.h5")
+        x = s["position"]
+        inside = (abs(x[:, 0]) < 3) & (abs(x[:, 1]) < 1.5)
+        if not inside.all():
+            raise AssertionError(f"{name}, t = {t}: {np.sum(~inside)} particles outside the domain")
+        mass = s["mass"].sum()
+        mass0 = mass if mass0 is None else mass0
+        if mass != mass0:
+            raise AssertionError(f"{name}, t = {t}: mass {mass!r} != {mass0!r}")
+    check(True, f"{name}: all {len(s['mass'])} particles inside the domain, mass unchanged to the last bit")
+
+    s = read_state(f"{case}/0.076/state.h5")
+    a, b, angle = patch.semi_axes(s["position"], s["dx"], s["mass"])
+    exact = patch.exact_a([0.076])[0]
+    error = a / exact - 1
+    print(f"{name}: a = {a:.5f} m, exact {exact:.5f} m, b = {b:.5f} m (exact {1 / exact:.5f}), "
+          f"a b / R^2 = {a * b:.4f}, major axis at {angle:.2f} deg")
+    check(abs(error) < TOLERANCE, f"{name}: semi-major axis within {100 * TOLERANCE:g}% of exact: {100 * error:+.3f}%")
+    check(abs(angle) < 1.0, f"{name}: the major axis stays along x ({angle:.2f} deg)")

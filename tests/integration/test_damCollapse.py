@@ -1,0 +1,58 @@
+"""The dam-collapse tutorial (seed 5.3.1) at a coarser spacing (dx = a/40 instead of a/80) to
+Time = t sqrt(g/a) = 1.5: the surge front Z/a and the column height H/a against Martin & Moyce's
+experiment (seed Table 1, carried in the tutorial's plotDamCollapse.py with its source), at
+Time 0.71 and 1.39; no fluid particle leaves the tank; the fluid mass is conserved exactly."""
+import math
+import os
+import sys
+
+import numpy as np
+from mareaCase import SOURCE_DIR, check, prepare, read_state, run, time_directories
+
+sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "damCollapse"))
+import plotDamCollapse as collapse  # noqa: E402  (the tutorial's reference values and measures)
+
+# Tolerances, relative to the experiment. H follows it within 5% at both times. The front is
+# ahead of the experiment early on, as in every SPH run of this case (Monaghan's: +17% at 0.71,
+# +11% at 1.39, seed Table 1): Martin & Moyce's front lags in the first instants. Measured here
+# at dx = a/40: see the tutorials' README.
+TOLERANCE = {"H": (0.05, 0.05), "Z": (0.12, 0.05)}
+
+
+def edit(path, old, new):
+    with open(path) as f:
+        text = f.read()
+    assert old in text, f"{old!r} not in {path}"
+    with open(path, "w") as f:
+        f.write(text.replace(old, new))
+
+
+case = prepare("tutorials/damCollapse", "damCollapse")
+edit(f"{case}/system/particleDict", "dx:        0.0125", "dx:        0.025")
+run("genParticles", case)
+end = 1.5 / math.sqrt(collapse.G / collapse.A)
+run("wcsph", case, "-set", f"controlDict/endTime={end:.4f}", "-set", "controlDict/writeInterval=0.01")
+
+t, z, h, source = collapse.collapse(case)
+print(f"Z and H from the {source}")
+for k, (time, hi, he, eh, zi, ze, ez) in enumerate(collapse.errors(t, z, h)):
+    check(abs(eh) < TOLERANCE["H"][k],
+          f"Time {time}: H/a = {hi:.3f}, experiment {he}: {100 * eh:+.1f}% (tolerance {100 * TOLERANCE['H'][k]:.0f}%)")
+    check(abs(ez) < TOLERANCE["Z"][k],
+          f"Time {time}: Z/a = {zi:.3f}, experiment {ze}: {100 * ez:+.1f}% (tolerance {100 * TOLERANCE['Z'][k]:.0f}%)")
+
+mass0 = None
+times = time_directories(case)
+for name in times:
+    s = read_state(f"{case}/{name}/state.h5")
+    fluid = s["kind"] == 0
+    x = s["position"][fluid]
+    inside = (x[:, 0] > 0) & (x[:, 0] < 5) & (x[:, 1] > 0) & (x[:, 1] < 2)
+    if not inside.all():
+        raise AssertionError(f"t = {name}: {np.sum(~inside)} fluid particles outside the tank, e.g. {x[~inside][0]}")
+    mass = s["mass"][fluid].sum()
+    mass0 = mass if mass0 is None else mass0
+    if mass != mass0:
+        raise AssertionError(f"t = {name}: fluid mass {mass!r} != {mass0!r}")
+check(True, f"every fluid particle inside the tank at all {len(times)} write times")
+check(True, f"total fluid mass {mass0} kg/m unchanged to the last bit")

@@ -1,0 +1,146 @@
+"""Dam break (seed section 5.3): the seed's figures 6 and 7 and the surge front.
+
+    python3 plotDamBreak.py [case]           (default: the current directory)
+
+- damBreak_velocity.png: the particles coloured by the x component of the velocity at
+  t = 0.4, 0.8, 1.6 and 3.2 s (the seed's figure 6);
+- damBreak_pressure.png: the same times coloured by pressure (the seed's figure 7);
+- damBreak_front.png: the surge front (furthest fluid along the floor, lower than 0.1 m) against
+  time, until it reaches the right wall at x = 4 m; the data in postProcessing/front/0/front.dat
+  when the surgeFront function object of system/controlDict wrote it, otherwise computed here
+  from every written time (<time>/fluid.vtp) into postProcessing/frontFromWrites/front.dat.
+  The fluid's edge is the last particle centre plus dx/2.
+"""
+import os
+import sys
+
+import numpy as np
+
+TIMES = [0.4, 0.8, 1.6, 3.2]   # s, the snapshots
+TANK = (4.0, 4.0)              # m, system/particleDict
+MAX_HEIGHT = 0.1               # m, as the surgeFront entry of system/controlDict
+
+
+def case_dx(case):
+    with open(os.path.join(case, "system", "particleDict")) as f:
+        for line in f:
+            key, _, value = line.partition("#")[0].partition(":")
+            if key.strip() == "dx":
+                return float(value)
+    raise SystemExit(f"no dx in {case}/system/particleDict")
+
+
+def time_directories(case):
+    names = []
+    for name in os.listdir(case):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        if os.path.isfile(os.path.join(case, name, "fluid.vtp")):
+            names.append((t, name))
+    return sorted(names)
+
+
+def read_vtp(path):
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    data = reader.GetOutput()
+    arrays = {data.GetPointData().GetArrayName(i): vtk_to_numpy(data.GetPointData().GetArray(i))
+              for i in range(data.GetPointData().GetNumberOfArrays())}
+    points = vtk_to_numpy(data.GetPoints().GetData()) if data.GetNumberOfPoints() else np.zeros((0, 3))
+    return points, arrays
+
+
+def surge_front(case):
+    """(t, front in m, source)."""
+    table = os.path.join(case, "postProcessing", "front", "0", "front.dat")
+    if os.path.isfile(table):
+        data = np.loadtxt(table, comments="#", ndmin=2)
+        return data[:, 0], data[:, 1], "surgeFront function object"
+    t, front = [], []
+    for time, name in time_directories(case):
+        points, _ = read_vtp(os.path.join(case, name, "fluid.vtp"))
+        low = points[:, 1] < MAX_HEIGHT
+        t.append(time)
+        front.append(points[low, 0].max() if low.any() else np.nan)
+    t, front = np.array(t), np.array(front)
+    os.makedirs(os.path.join(case, "postProcessing", "frontFromWrites"), exist_ok=True)
+    np.savetxt(os.path.join(case, "postProcessing", "frontFromWrites", "front.dat"),
+               np.c_[t, front], fmt="%.6g",
+               header="surge front from the written times: furthest fluid particle lower than "
+                      f"{MAX_HEIGHT} m\ntime front")
+    return t, front, "written times"
+
+
+def snapshots(case, field, component, label, filename, cmap):
+    import matplotlib.pyplot as plt
+    available = time_directories(case)
+    if not available:
+        raise SystemExit(f"{case}: no written time: run ./Allrun first")
+    fig, axes = plt.subplots(2, 2, figsize=(10, 9), sharex=True, sharey=True)
+    for ax, wanted in zip(axes.flat, TIMES):
+        t, name = min(available, key=lambda tn: abs(tn[0] - wanted))
+        points, arrays = read_vtp(os.path.join(case, name, "fluid.vtp"))
+        walls, _ = read_vtp(os.path.join(case, name, "walls.vtp"))
+        values = arrays[field]
+        values = values[:, component] if component is not None else values
+        sc = ax.scatter(points[:, 0], points[:, 1], c=values, s=4, cmap=cmap)
+        if len(walls):
+            ax.plot(walls[:, 0], walls[:, 1], "k.", ms=1)
+        ax.set_title(f"t = {t:g} s")
+        ax.set_aspect("equal")
+        ax.set_xlim(-0.1, TANK[0] + 0.1)
+        ax.set_ylim(-0.1, TANK[1] + 0.1)
+        fig.colorbar(sc, ax=ax, label=label, shrink=0.8)
+    for ax in axes[-1]:
+        ax.set_xlabel("x (m)")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("y (m)")
+    fig.suptitle(f"Dam break (seed 5.3): {label}")
+    fig.tight_layout()
+    fig.savefig(os.path.join(case, filename), dpi=110)
+    plt.close(fig)
+    print(f"wrote {filename}")
+
+
+def main(case):
+    t, front, source = surge_front(case)
+    dx = case_dx(case)
+    edge = front + 0.5 * dx
+    reach = np.nonzero(edge >= TANK[0] - 1e-9)[0]
+    arrival = t[reach[0]] if len(reach) else None
+    print(f"surge front from the {source}: "
+          + (f"reaches the right wall (x = {TANK[0]:g} m) at t = {arrival:.3f} s" if arrival is not None
+             else f"at x = {edge[-1]:.3f} m at t = {t[-1]:g} s"))
+    for wanted in (0.2, 0.4, 0.6):
+        if t[-1] >= wanted:
+            print(f"  t = {wanted:.1f} s: front at x = {np.interp(wanted, t, edge):.3f} m")
+
+    try:
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("skipping the plots: matplotlib is missing (install python3-matplotlib)")
+        return
+    snapshots(case, "velocity", 0, "x velocity (m/s)", "damBreak_velocity.png", "jet")
+    snapshots(case, "pressure", None, "pressure (Pa)", "damBreak_pressure.png", "jet")
+
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    until = t <= (arrival if arrival is not None else t[-1])
+    ax.plot(t[until], edge[until], "b.-", label="marea: surge front (last particle + dx/2)")
+    ax.axhline(TANK[0], color="k", lw=0.8, ls="--", label="right wall")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("front position x (m)")
+    ax.set_title("Dam break (seed 5.3): surge front along the floor")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(case, "damBreak_front.png"), dpi=120)
+    print("wrote damBreak_front.png")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else ".")
