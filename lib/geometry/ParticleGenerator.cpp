@@ -8,6 +8,7 @@
 #include "geometry/WallParticles.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <gmsh.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 
 namespace marea {
 
@@ -188,6 +190,59 @@ void setDomain(GeneratedParticles& out, const ParticleSettings& s)
     }
 }
 
+// Fluid on top of a wall particle makes the repulsive force (0.02 c0^2 / y) and the kernel
+// gradient blow up at the first step. A correct fill keeps dx/2 to a flat wall; closer than
+// dx/4 is a fluid region that overlaps a wall region, which the user must move.
+void checkFluidClearOfWalls(const GeneratedParticles& out, const ParticleSettings& s)
+{
+    const auto dim = static_cast<std::size_t>(s.dimension);
+    const double cell = s.dx;
+    const double limit = 0.25 * s.dx;
+    const auto cellOf = [&](std::size_t i, std::size_t d) {
+        return static_cast<std::int64_t>(std::floor(out.position[i * dim + d] / cell));
+    };
+    // Cell coordinates packed into one key: 21 bits per axis is 2 million cells a side.
+    const auto key = [](std::int64_t a, std::int64_t b, std::int64_t c) {
+        constexpr std::int64_t mask = (std::int64_t{1} << 21) - 1;
+        return ((a & mask) << 42) | ((b & mask) << 21) | (c & mask);
+    };
+    std::unordered_map<std::int64_t, std::vector<std::size_t>> walls;
+    for (std::size_t i = 0; i < out.size(); ++i)
+        if (out.kind[i] == static_cast<std::uint8_t>(ParticleKind::wall))
+            walls[key(cellOf(i, 0), cellOf(i, 1), dim == 3 ? cellOf(i, 2) : 0)].push_back(i);
+    if (walls.empty()) return;
+    const std::int64_t zRange = dim == 3 ? 1 : 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        if (out.kind[i] != static_cast<std::uint8_t>(ParticleKind::fluid)) continue;
+        const RegionSettings& fluid = s.regions[static_cast<std::size_t>(out.region[i])];
+        // Mesh nodes include the region's outline by construction (see FluidFill.hpp).
+        if (fluid.placement == FluidPlacement::meshNodes) continue;
+        const std::int64_t cx = cellOf(i, 0), cy = cellOf(i, 1), cz = dim == 3 ? cellOf(i, 2) : 0;
+        for (std::int64_t a = -1; a <= 1; ++a)
+            for (std::int64_t b = -1; b <= 1; ++b)
+                for (std::int64_t c = -zRange; c <= zRange; ++c) {
+                    const auto found = walls.find(key(cx + a, cy + b, cz + c));
+                    if (found == walls.end()) continue;
+                    for (const std::size_t j : found->second) {
+                        double r2 = 0.0;
+                        for (std::size_t d = 0; d < dim; ++d) {
+                            const double e = out.position[i * dim + d] - out.position[j * dim + d];
+                            r2 += e * e;
+                        }
+                        if (r2 >= limit * limit) continue;
+                        std::vector<double> at(out.position.begin() + static_cast<std::ptrdiff_t>(i * dim),
+                                               out.position.begin() + static_cast<std::ptrdiff_t>((i + 1) * dim));
+                        s.failRegion(fluid,
+                                     fmt::format("fluid region '{}' overlaps wall region '{}': the fluid particle at "
+                                                 "({}) is {:.3g} dx from a wall particle (a fill keeps dx/2)",
+                                                 fluid.name, s.regions[static_cast<std::size_t>(out.region[j])].name,
+                                                 fmt::join(at, " "), std::sqrt(r2) / s.dx),
+                                     "move the fluid region dx/2 away from the wall (or shrink it by dx/2 there)");
+                    }
+                }
+    }
+}
+
 } // namespace
 
 GeneratedParticles generateParticles(const ParticleSettings& s, double rho0)
@@ -225,6 +280,7 @@ GeneratedParticles generateParticles(const ParticleSettings& s, double rho0)
         out.regionKinds.push_back(static_cast<std::uint8_t>(r.kind));
     }
     setDomain(out, s);
+    checkFluidClearOfWalls(out, s);
     return out;
 }
 

@@ -44,6 +44,7 @@ CaseSetup readCase(const std::filesystem::path& caseDir, int dimension, const Ov
 {
     CaseSetup c;
     c.caseDir = caseDir;
+    c.overrides = overrides;
     c.caseName = std::filesystem::weakly_canonical(std::filesystem::absolute(caseDir)).filename().string();
     c.control = readControlDict(caseDir, overridesFor(overrides, "system/controlDict"));
     c.schemes = readSphSchemes(caseDir, overridesFor(overrides, "system/sphSchemes"));

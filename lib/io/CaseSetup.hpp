@@ -29,6 +29,7 @@ struct CaseSetup {
     PhysicalProperties physics;
     std::vector<double> gravity;
     std::optional<FieldSpec> U, p, T;
+    OverrideMap overrides; // the -set entries, applied again when a dictionary is reread
 };
 
 CaseSetup readCase(const std::filesystem::path& caseDir, int dimension, const OverrideMap& overrides);

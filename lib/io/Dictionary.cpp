@@ -66,7 +66,9 @@ std::string nearestWord(const std::string& word, const std::vector<std::string>&
             row[0] = i;
             for (std::size_t j = 1; j <= b.size(); ++j) {
                 const std::size_t above = row[j];
-                const bool same = std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
+                // tolower of a negative char (a byte >= 0x80) is undefined behaviour.
+                const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                                  std::tolower(static_cast<unsigned char>(b[j - 1]));
                 row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
                 diagonal = above;
             }
@@ -171,7 +173,14 @@ bool Dictionary::has(const std::string& key) const
 std::vector<std::string> Dictionary::keys() const
 {
     std::vector<std::string> out;
-    for (const auto& entry : node_) out.push_back(entry.first.as<std::string>());
+    for (const auto& entry : node_) {
+        // YAML allows a list or a dictionary as a key ("[a, b]: 1"); no case file has one.
+        if (!entry.first.IsScalar())
+            throw InputError(file(), entry.first.Mark().line + 1, path_.empty() ? "" : path_,
+                             "a key must be a word, not a list or a dictionary",
+                             "write each entry as 'name: value'");
+        out.push_back(entry.first.Scalar());
+    }
     return out;
 }
 
@@ -180,7 +189,7 @@ int Dictionary::line() const { return node_.Mark().line + 1; }
 int Dictionary::lineOf(const std::string& key) const
 {
     for (const auto& entry : node_)
-        if (entry.first.as<std::string>() == key) return entry.first.Mark().line + 1;
+        if (entry.first.IsScalar() && entry.first.Scalar() == key) return entry.first.Mark().line + 1;
     return line();
 }
 

@@ -9,7 +9,9 @@ namespace {
 void readDensity(const Dictionary& d, SchemeSettings& s)
 {
     d.allowOnly({"equation", "filter", "diffusion"});
-    d.getChoice("equation", {"continuity"}, "continuity");
+    s.densityEquation = d.getChoice("equation", {"continuity", "summation"}, "continuity") == "summation"
+                            ? DensityEquation::summation
+                            : DensityEquation::continuity;
     if (auto diffusion = d.optionalSubDict("diffusion")) {
         diffusion->allowOnly({"type", "delta"});
         const std::string type = diffusion->getChoice("type", {"none", "molteniColagrossi", "fourtakas"});

@@ -9,7 +9,7 @@
 
 namespace marea {
 
-enum class DensityEquation { continuity };
+enum class DensityEquation { continuity, summation };
 enum class DensityFilter { none, shepard };
 enum class ViscosityModel { none, morris, artificial, morrisArtificial };
 enum class WallModel { virtualRepulsive, virtualOnly, repulsiveOnly, adami };

@@ -1,1 +1,1 @@
-target_sources(marea PRIVATE Simulation.cpp)
+target_sources(marea PRIVATE Simulation.cpp StopSignals.cpp ControlDictWatcher.cpp)

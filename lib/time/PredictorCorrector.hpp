@@ -22,6 +22,9 @@ public:
         advance(p, dt, rates, wallDensityFloor);
     }
 
+    // The state at the start of the last step, for writing the last good state.
+    void restoreStart(ParticleSet<Dim>& p) const { start_.restore(p); }
+
 private:
     void advance(ParticleSet<Dim>& p, double dt, const RateFields<Dim>& rates, double floor)
     {

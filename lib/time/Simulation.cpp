@@ -6,7 +6,10 @@
 #include "sph/FluidRates.hpp"
 #include "sph/GeneralisedWall.hpp"
 #include "sph/ShepardFilter.hpp"
+#include "sph/SummationDensity.hpp"
+#include "time/ControlDictWatcher.hpp"
 #include "time/RunError.hpp"
+#include "time/StopSignals.hpp"
 #include "time/WriteSchedule.hpp"
 
 #include <fmt/format.h>
@@ -14,6 +17,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <ostream>
 
@@ -121,7 +125,7 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
       viscosity_(makeViscosity(setup.schemes.viscosity)), eos_(makeEquationOfState(setup.physics)),
       cells_(domainMin_, domainMax_, std::visit([](const auto& k) { return k.radius(); }, kernel_),
              periodicAxes<Dim>(domain)),
-      integrator_(makeIntegrator<Dim>(setup.schemes)), time_(startTime), step_(startStep),
+      integrator_(makeIntegrator<Dim>(setup.schemes)), control_(setup.control), time_(startTime), step_(startStep),
       deltaT_(setup.control.deltaT)
 {
     const auto& s = setup.schemes;
@@ -228,10 +232,16 @@ void Simulation<Dim>::checkParticles() const
 template <int Dim>
 void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
 {
+    {
+        const PhaseTimer timer(phases_.neighbourSearch);
+        if (cells_.periodic())
+            for (std::size_t i = 0; i < particles_.fluidCount; ++i) cells_.wrap(particles_.position[i]);
+        if (cells_.build(particles_.position)) checkParticles();
+    }
+    const PhaseTimer timer(phases_.pairLoops);
+    if (setup_.schemes.densityEquation == DensityEquation::summation)
+        std::visit([&](const auto& kernel) { sumDensity(particles_, cells_, kernel, model_.wallsInSums); }, kernel_);
     updatePressure();
-    if (cells_.periodic())
-        for (std::size_t i = 0; i < particles_.fluidCount; ++i) cells_.wrap(particles_.position[i]);
-    if (cells_.build(particles_.position)) checkParticles();
     if (setup_.schemes.walls == WallModel::adami) {
         std::visit(
             [&](const auto& kernel, const auto& eos) {
@@ -260,14 +270,15 @@ double Simulation<Dim>::maxFluidSpeed() const
 template <int Dim>
 void Simulation<Dim>::write(std::ostream& log)
 {
-    const std::string name = timeName(time_, setup_.control.timePrecision);
+    const PhaseTimer timer(phases_.output);
+    const std::string name = timeName(time_, control_.timePrecision);
     TimeDirectoryContent content{vtpOf(particles_, true), vtpOf(particles_, false),
                                  stateOf(particles_, time_, deltaT_, step_)};
     writer_->write(time_, name, content);
     ++writes_;
     lastWrittenTime_ = time_;
     fmt::print(log, "    Writing time {}\n", name);
-    const int keep = setup_.control.purgeWrite;
+    const int keep = control_.purgeWrite;
     if (keep > 0) {
         const auto& entries = writer_->collection().entries();
         while (static_cast<int>(entries.size()) > keep) writer_->remove(entries.front().timeName);
@@ -286,7 +297,8 @@ void Simulation<Dim>::printHeader(std::ostream& log) const
     fmt::print(log, "Fluid       : rho0 = {:.6g} kg/m^3, c0 = {:.6g} m/s, nu = {:.6g} m^2/s, EOS {}\n",
                setup_.physics.rho0, setup_.physics.c0, setup_.physics.nu,
                setup_.physics.eos == EquationOfStateType::tait ? "Tait" : "linear (Morris)");
-    fmt::print(log, "Formulation : kernel {}, continuity density{}, viscosity {}, walls: {}{}\n", s.kernel,
+    fmt::print(log, "Formulation : kernel {}, {} density{}, viscosity {}, walls: {}{}\n", s.kernel,
+               s.densityEquation == DensityEquation::summation ? "summation" : "continuity",
                s.densityFilter == DensityFilter::shepard ? fmt::format(" + Shepard every {} steps", s.filterEvery) : "",
                viscosityName(s.viscosity), wallName(s.walls),
                s.xsphEpsilon > 0.0 ? fmt::format(", XSPH epsilon {}", s.xsphEpsilon) : "");
@@ -301,66 +313,114 @@ void Simulation<Dim>::printHeader(std::ostream& log) const
 }
 
 template <int Dim>
+void Simulation<Dim>::advance(double dt)
+{
+    std::visit(
+        [&](auto& integrator) {
+            integrator.step(particles_, dt, setup_.physics.rho0, rates_, [&](RateFields<Dim>& r) { evaluateRates(r); });
+        },
+        integrator_);
+    ++step_;
+    time_ += dt;
+    if (setup_.schemes.densityFilter == DensityFilter::shepard && step_ % setup_.schemes.filterEvery == 0) {
+        const PhaseTimer timer(phases_.pairLoops);
+        std::visit([&](const auto& k) { applyShepardFilter(particles_, cells_, k, model_.wallsInSums, scratch_); },
+                   kernel_);
+    }
+    evaluateRates(rates_);
+    checkParticles();
+}
+
+// A step that failed leaves the particles as they were before it, written as the last good
+// state, so the user can look at what went wrong and restart from just before it.
+template <int Dim>
+void Simulation<Dim>::writeLastGoodState(double time, long long step, std::ostream& log)
+{
+    std::visit([&](const auto& integrator) { integrator.restoreStart(particles_); }, integrator_);
+    time_ = time;
+    step_ = step;
+    updatePressure();
+    fmt::print(log, "\n    the step from time {:.9g} failed: writing the state before it\n", time);
+    write(log);
+}
+
+template <int Dim>
 RunSummary Simulation<Dim>::run(std::ostream& log)
 {
-    const auto& control = setup_.control;
     const auto wallStart = Clock::now();
     printHeader(log);
     writer_.emplace(setup_.caseDir, setup_.caseName);
-    WriteSchedule schedule(control, time_, 0.0);
+    std::optional<WriteSchedule> schedule;
+    schedule.emplace(control_, time_, 0.0);
+    const auto controlOverrides = setup_.overrides.find("system/controlDict");
+    ControlDictWatcher watcher(setup_.caseDir, controlOverrides == setup_.overrides.end()
+                                                   ? std::vector<Override>{}
+                                                   : controlOverrides->second);
+    const StopSignals signals;
     evaluateRates(rates_);
 
     for (auto& f : functions_) f->execute(particles_, time_, step_);
     fmt::print(log, "Starting time loop\n\n");
     double lastReport = -1.0;
-    const double span = control.endTime - time_;
     const double startTime = time_;
     const long long firstStep = step_;
-    const bool stopNow = control.stopAt != StopAt::endTime;
-    const double endTolerance = 1e-9 * std::max(span, 1e-300);
+    const char* stopReason = nullptr;
+    bool writeAtStop = control_.stopAt != StopAt::noWriteNow;
+    if (control_.stopAt != StopAt::endTime) stopReason = "stopAt in system/controlDict";
 
-    while (!stopNow && time_ < control.endTime - endTolerance) {
-        if (control.adjustTimeStep) {
+    while (!stopReason && time_ < control_.endTime - 1e-9 * std::max(control_.endTime - startTime, 1e-300)) {
+        if (control_.adjustTimeStep) {
             const TimeStepChoice choice = chooseTimeStep(stepInputs_, maxFluidSpeed(), rates_.maxAcceleration);
             deltaT_ = choice.deltaT;
             criterion_ = choice.criterion;
         }
-        double dt = schedule.limit(time_, deltaT_);
-        std::visit(
-            [&](auto& integrator) {
-                integrator.step(particles_, dt, setup_.physics.rho0, rates_, [&](RateFields<Dim>& r) { evaluateRates(r); });
-            },
-            integrator_);
-        ++step_;
-        time_ += dt;
-        if (std::fabs(time_ - control.endTime) <= endTolerance) time_ = control.endTime;
-        const double nextWrite = schedule.nextWriteTime();
-        if (std::fabs(time_ - nextWrite) <= 1e-9 * control.writeInterval) time_ = nextWrite;
-        if (setup_.schemes.densityFilter == DensityFilter::shepard && step_ % setup_.schemes.filterEvery == 0) {
-            std::visit([&](const auto& k) { applyShepardFilter(particles_, cells_, k, model_.wallsInSums, scratch_); }, kernel_);
+        const double dt = schedule->limit(time_, deltaT_);
+        const double timeBefore = time_;
+        const long long stepBefore = step_;
+        try {
+            advance(dt);
+        } catch (const RunError&) {
+            writeLastGoodState(timeBefore, stepBefore, log);
+            throw;
         }
-        evaluateRates(rates_);
-        checkParticles();
+        // Land exactly on the end and write times the step was shortened to reach.
+        if (std::fabs(time_ - control_.endTime) <= 1e-9 * dt) time_ = control_.endTime;
+        const double nextWrite = schedule->nextWriteTime();
+        if (std::fabs(time_ - nextWrite) <= 1e-9 * control_.writeInterval) time_ = nextWrite;
         for (auto& f : functions_) f->execute(particles_, time_, step_);
 
         const double clock = secondsSince(wallStart);
-        const bool writeNow = schedule.due(time_, step_, clock);
+        const bool writeNow = schedule->due(time_, step_, clock);
         if (writeNow || clock - lastReport >= 1.0) {
             lastReport = clock;
-            const double done = (time_ - startTime) / span;
+            const double done = (time_ - startTime) / (control_.endTime - startTime);
             const double left = done > 0.0 ? clock * (1.0 - done) / done : 0.0;
             fmt::print(log, "Time = {:.6g}  step {}  deltaT = {:.3e} ({})  {:.1f}%  about {:.0f} s left\n", time_,
                        step_, dt, criterion_, 100.0 * done, left);
             fmt::print(log, "    ExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", clock, clock);
         }
         if (writeNow) write(log);
+        if (StopSignals::requested()) stopReason = StopSignals::signal() == SIGINT ? "SIGINT" : "SIGTERM";
+        if (control_.runTimeModifiable) {
+            if (auto changed = watcher.poll(clock, log)) {
+                control_ = *changed;
+                schedule.emplace(control_, time_, clock);
+                stepInputs_.maxCo = control_.maxCo;
+                stepInputs_.maxDeltaT = control_.maxDeltaT;
+                if (control_.stopAt != StopAt::endTime) {
+                    stopReason = "stopAt in system/controlDict";
+                    writeAtStop = control_.stopAt == StopAt::writeNow;
+                }
+            }
+        }
         log.flush();
     }
-    if (control.stopAt != StopAt::noWriteNow && lastWrittenTime_ != time_ && time_ > startTime) write(log);
-    if (control.stopAt == StopAt::writeNow && time_ == startTime) write(log);
+    if (writeAtStop && lastWrittenTime_ != time_ && (time_ > startTime || control_.stopAt == StopAt::writeNow))
+        write(log);
 
     for (auto& f : functions_) f->finish();
-    RunSummary summary{time_, step_ - firstStep, writes_, secondsSince(wallStart)};
+    RunSummary summary{time_, step_ - firstStep, writes_, secondsSince(wallStart), phases_};
+    if (stopReason) fmt::print(log, "\nStopped at time {:.9g} on {} (the last state is written)\n", time_, stopReason);
     fmt::print(log, "\nExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", summary.wallSeconds, summary.wallSeconds);
     fmt::print(log, "{} steps, {:.3g} particle-steps/s\n\nEnd\n", summary.steps,
                static_cast<double>(summary.steps) * static_cast<double>(particles_.size()) /

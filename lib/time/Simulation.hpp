@@ -14,6 +14,7 @@
 #include "time/Verlet.hpp"
 #include "time/TimeStepControl.hpp"
 
+#include <chrono>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -25,11 +26,32 @@ struct DomainBounds {
     std::vector<std::uint8_t> periodic; // per axis; empty: none
 };
 
+// Wall-clock seconds spent in each part of a run, for the benchmark.
+struct PhaseSeconds {
+    double neighbourSearch = 0.0; // cell list build
+    double pairLoops = 0.0;       // rates, wall model, density filter
+    double output = 0.0;          // time directories
+};
+
 struct RunSummary {
     double endTime = 0.0;
     long long steps = 0;
     int writes = 0;
     double wallSeconds = 0.0;
+    PhaseSeconds phases;
+};
+
+// Adds the seconds of its own lifetime to a counter.
+class PhaseTimer {
+public:
+    explicit PhaseTimer(double& counter) : counter_(counter), start_(std::chrono::steady_clock::now()) {}
+    ~PhaseTimer() { counter_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+    PhaseTimer(const PhaseTimer&) = delete;
+    PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+private:
+    double& counter_;
+    std::chrono::steady_clock::time_point start_;
 };
 
 template <int Dim>
@@ -45,6 +67,8 @@ public:
     const ParticleSet<Dim>& particles() const { return particles_; }
 
 private:
+    void advance(double dt);
+    void writeLastGoodState(double time, long long step, std::ostream& log);
     void evaluateRates(RateFields<Dim>& rates);
     void updatePressure();
     void initialiseWallDensity();
@@ -64,6 +88,8 @@ private:
     RateFields<Dim> rates_;
     std::variant<PredictorCorrector<Dim>, Symplectic<Dim>, Verlet<Dim>> integrator_;
     TimeStepInputs stepInputs_;
+    ControlSettings control_; // may change during the run (runTimeModifiable)
+    PhaseSeconds phases_;
     std::vector<double> scratch_;
     WallFields<Dim> walls_;
     double time_;

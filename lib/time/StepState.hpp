@@ -20,6 +20,15 @@ struct StepState {
         density.assign(p.density.begin(), p.density.end());
         temperature.assign(p.temperature.begin(), p.temperature.end());
     }
+
+    // Puts the saved fields back (the last good state, when a step failed).
+    void restore(ParticleSet<Dim>& p) const
+    {
+        std::copy(position.begin(), position.end(), p.position.begin());
+        std::copy(velocity.begin(), velocity.end(), p.velocity.begin());
+        std::copy(density.begin(), density.end(), p.density.begin());
+        std::copy(temperature.begin(), temperature.end(), p.temperature.begin());
+    }
 };
 
 // Wall particles do not move; their density (when it follows continuity) never falls below

@@ -40,6 +40,9 @@ public:
         advanceWallDensity(p, start_, dt, rates, wallDensityFloor);
     }
 
+    // The state at the start of the last step, for writing the last good state.
+    void restoreStart(ParticleSet<Dim>& p) const { start_.restore(p); }
+
 private:
     StepState<Dim> start_;
 };

@@ -34,6 +34,9 @@ public:
         std::swap(previous_, current_);
     }
 
+    // The state at the start of the last step, for writing the last good state.
+    void restoreStart(ParticleSet<Dim>& p) const { previous_.restore(p); }
+
 private:
     int correctEvery_;
     long long steps_ = 0;

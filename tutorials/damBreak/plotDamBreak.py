@@ -6,7 +6,7 @@
   t = 0.4, 0.8, 1.6 and 3.2 s (the seed's figure 6);
 - damBreak_pressure.png: the same times coloured by pressure (the seed's figure 7);
 - damBreak_front.png: the surge front (furthest fluid along the floor, lower than 0.1 m) against
-  time, until it reaches the right wall at x = 4 m; the data in postProcessing/front/0/front.dat
+  time, until it reaches the right wall at x = 4 m (comes within dx of it); the data in postProcessing/front/0/front.dat
   when the surgeFront function object of system/controlDict wrote it, otherwise computed here
   from every written time (<time>/fluid.vtp) into postProcessing/frontFromWrites/front.dat.
   The fluid's edge is the last particle centre plus dx/2.
@@ -111,7 +111,9 @@ def main(case):
     t, front, source = surge_front(case)
     dx = case_dx(case)
     edge = front + 0.5 * dx
-    reach = np.nonzero(edge >= TANK[0] - 1e-9)[0]
+    # The seed's walls hold the fluid a fraction of dx off them: the front has reached the
+    # right wall when its edge is within dx of it.
+    reach = np.nonzero(edge >= TANK[0] - dx)[0]
     arrival = t[reach[0]] if len(reach) else None
     print(f"surge front from the {source}: "
           + (f"reaches the right wall (x = {TANK[0]:g} m) at t = {arrival:.3f} s" if arrival is not None

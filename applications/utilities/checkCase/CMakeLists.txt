@@ -1,0 +1,2 @@
+add_executable(checkCase checkCase.cpp)
+target_link_libraries(checkCase PRIVATE marea marea_warnings CLI11::CLI11)

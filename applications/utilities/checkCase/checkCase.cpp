@@ -1,0 +1,197 @@
+// checkCase: reads and validates every dictionary of a case and its particle file as wcsph
+// would, without running and without writing anything, and prints what the run would be:
+// particles per region, dx, h, c0, the first time step, the number of steps and writes, and
+// a rough run time. Exit status: 0 the case is good, 1 bad input (the message says what).
+#include "functionObjects/FunctionObjects.hpp"
+#include "geometry/ParticleGenerator.hpp"
+#include "io/CaseSetup.hpp"
+#include "io/CommandLine.hpp"
+#include "io/InputError.hpp"
+#include "io/ParticleDict.hpp"
+#include "io/ParticleFile.hpp"
+#include "io/StateFile.hpp"
+#include "io/TimeName.hpp"
+#include "time/TimeStepControl.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <thread>
+
+namespace fs = std::filesystem;
+using marea::InputError;
+
+namespace {
+
+// A measured order of magnitude of wcsph on one core (2-D dam break, cubic spline); the
+// real figure depends on the kernel, the neighbour count and the machine.
+constexpr double particleStepsPerSecondPerCore = 2e6;
+
+struct StartPoint {
+    double time = 0.0;
+    std::string from = "0";
+};
+
+// The same choice wcsph makes (latestTime: the newest write with a state.h5), and the state
+// file read through, so that a damaged restart file is found here rather than by the run.
+StartPoint startPoint(const marea::CaseSetup& setup, int dimension)
+{
+    StartPoint start{setup.control.startTime, setup.control.startTime == 0.0 ? "0" : ""};
+    std::optional<marea::TimeDirectory> restart;
+    if (setup.control.startFrom == marea::StartFrom::latestTime) {
+        const auto latest = marea::latestTime(setup.caseDir);
+        if (latest && latest->first > 0.0 && fs::exists(setup.caseDir / latest->second / "state.h5")) restart = latest;
+        else start = {};
+    } else if (setup.control.startTime != 0.0) {
+        for (const auto& entry : marea::listTimeDirectories(setup.caseDir))
+            if (std::fabs(entry.first - setup.control.startTime) <= 1e-9 * std::max(1.0, entry.first) &&
+                fs::exists(setup.caseDir / entry.second / "state.h5"))
+                restart = entry;
+        if (!restart)
+            throw InputError("system/controlDict", 0, "startTime",
+                             fmt::format("no written time {} with a state.h5 to start from", setup.control.startTime),
+                             "use startTime 0, startFrom latestTime, or a time listed by listTimes");
+    }
+    if (restart) {
+        const marea::StateFileData state = marea::readStateFile(setup.caseDir / restart->second / "state.h5");
+        if (state.dimension != dimension)
+            throw InputError(restart->second + "/state.h5", 0, "dimension",
+                             fmt::format("the state is {}-D but constant/particles.h5 is {}-D", state.dimension, dimension),
+                             "remove the time directories of the old run (listTimes -rm) or run genParticles again");
+        start = {restart->first, restart->second};
+    }
+    if (start.time >= setup.control.endTime)
+        throw InputError("system/controlDict", 0, "endTime",
+                         fmt::format("the run would start at {} (time {}), which is not before endTime {}",
+                                     start.time, start.from, setup.control.endTime),
+                         "raise endTime to run further, or remove later time directories (listTimes -rm)");
+    return start;
+}
+
+// A particle file made from an older particleDict is not the case the dictionaries describe.
+void checkParticlesMatchDict(const marea::ParticleFileData& file, const marea::ParticleSettings& settings)
+{
+    const auto stale = [](const std::string& key, const std::string& problem) {
+        throw InputError("constant/particles.h5", 0, key, problem + " in system/particleDict",
+                         "run genParticles again: the particles were made from an older particleDict");
+    };
+    if (file.dimension != settings.dimension)
+        stale("dimension", fmt::format("holds {}-D particles, but dimension is {}", file.dimension, settings.dimension));
+    if (std::fabs(file.dx - settings.dx) > 1e-12 * settings.dx)
+        stale("dx", fmt::format("was made with dx {}, but dx is {}", file.dx, settings.dx));
+    if (std::fabs(file.hdx - settings.hdx) > 1e-12 * settings.hdx)
+        stale("hdx", fmt::format("was made with hdx {}, but hdx is {}", file.hdx, settings.hdx));
+}
+
+std::string duration(double seconds)
+{
+    if (seconds < 120) return fmt::format("{:.3g} s", seconds);
+    if (seconds < 7200) return fmt::format("{:.3g} min", seconds / 60);
+    if (seconds < 2 * 86400) return fmt::format("{:.3g} h", seconds / 3600);
+    return fmt::format("{:.3g} days", seconds / 86400);
+}
+
+double writeCount(const marea::ControlSettings& c, double span, double steps, double runSeconds)
+{
+    if (c.writeInterval <= 0.0) return 0.0;
+    switch (c.writeControl) {
+    case marea::WriteControl::timeStep: return std::floor(steps / c.writeInterval);
+    case marea::WriteControl::clockTime: return std::floor(runSeconds / c.writeInterval);
+    default: return std::floor(span / c.writeInterval * (1.0 + 1e-12));
+    }
+}
+
+void check(const fs::path& caseDir)
+{
+    const marea::ParticleSettings settings = marea::readParticleDict(caseDir);
+    const fs::path particlesPath = caseDir / "constant" / "particles.h5";
+    const bool generated = fs::exists(particlesPath);
+    // Without a particle file the counts come from generating in memory, as genParticles
+    // would: that also tries the geometry file.
+    const marea::ParticleFileData file = generated ? marea::readParticleFile(particlesPath)
+                                                   : marea::generateParticles(settings, caseDir);
+    if (generated) checkParticlesMatchDict(file, settings);
+    const marea::CaseSetup setup = marea::readCase(caseDir, file.dimension, {});
+    const auto types = marea::functionObjectTypes();
+    for (const auto& f : setup.control.functions)
+        if (std::find(types.begin(), types.end(), f.type) == types.end())
+            throw InputError(f.dict.file(), f.dict.line(), f.dict.path() + ".type",
+                             fmt::format("unknown function object type '{}'", f.type),
+                             fmt::format("valid types: {}", fmt::join(types, ", ")));
+
+    fmt::print("Case : {}\n\n", fs::weakly_canonical(fs::absolute(caseDir)).string());
+    fmt::print("Particles ({}):\n", generated ? "constant/particles.h5"
+                                              : "constant/particles.h5 not generated yet: counted as genParticles would make them");
+    fmt::print("    {:<20} {:<6} {:>10}\n", "region", "type", "particles");
+    const std::vector<std::size_t> counts = marea::regionCounts(file);
+    std::size_t fluid = 0;
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+        const bool isFluid = file.regionKinds[i] == 0;
+        if (isFluid) fluid += counts[i];
+        fmt::print("    {:<20} {:<6} {:>10}\n", file.regionNames[i], isFluid ? "fluid" : "wall", counts[i]);
+    }
+    fmt::print("    {:<20} {:<6} {:>10}\n\n", "total", "", file.size());
+    if (fluid == 0)
+        throw InputError("constant/particles.h5", 0, "kind", "there is no fluid particle: nothing to simulate",
+                         "check the fluid regions of system/particleDict against dx, and run genParticles again");
+
+    const auto& c = setup.control;
+    const double h = file.h > 0.0 ? file.h : settings.h();
+    double gravity = 0.0;
+    for (const double g : setup.gravity) gravity += g * g;
+    const bool morris = setup.schemes.viscosity == marea::ViscosityModel::morris ||
+                        setup.schemes.viscosity == marea::ViscosityModel::morrisArtificial;
+    const marea::TimeStepChoice estimate = marea::chooseTimeStep(
+        {c.maxCo, h, setup.physics.c0, morris ? setup.physics.nu : 0.0, c.maxDeltaT}, 0.0, std::sqrt(gravity));
+    const double dt = c.adjustTimeStep ? estimate.deltaT : c.deltaT;
+    fmt::print("dimension {}, dx = {}, h = {}, c0 = {} m/s, rho0 = {}\n", file.dimension, file.dx, h,
+               setup.physics.c0, setup.physics.rho0);
+    fmt::print("Time step: maxCo h / c0 = {:.4g} s", c.maxCo * h / setup.physics.c0);
+    if (morris) fmt::print(", viscous 0.125 h^2 / nu = {:.4g} s", 0.125 * h * h / setup.physics.nu);
+    if (c.adjustTimeStep) fmt::print("\n    first step {:.4g} s (limited by {}; adjusted as the run goes)\n", dt, estimate.criterion);
+    else fmt::print("\n    fixed deltaT {:.4g} s (adjustTimeStep off)\n", dt);
+
+    const StartPoint start = startPoint(setup, file.dimension);
+    const double span = c.endTime - start.time;
+    const double steps = std::ceil(span / dt);
+    const double cores = std::max(1u, std::thread::hardware_concurrency());
+    const double oneCore = steps * static_cast<double>(file.size()) / particleStepsPerSecondPerCore;
+    fmt::print("Run: from {} ({}) to endTime {}: about {:.3g} steps, {} writes\n", start.time,
+               start.from == "0" ? "the initial fields of 0/" : "the state of " + start.from + "/", c.endTime, steps,
+               writeCount(c, span, steps, oneCore / cores));
+    fmt::print("    estimated run time {} on 1 core, {} on {} cores (an estimate at {:.0e} particle-steps/s per "
+               "core; the time step shrinks when the flow speeds up)\n\n",
+               duration(oneCore), duration(oneCore / cores), cores, particleStepsPerSecondPerCore);
+    fmt::print("The case is good.\n");
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    fs::path caseDir = ".";
+    CLI::App app{"checkCase: validates the dictionaries and the particle file of a case without running "
+                 "or writing anything, and prints a summary of the run."};
+    app.add_option("--case", caseDir, "case directory (default: the current one)");
+    app.set_version_flag("--version", MAREA_VERSION);
+    auto arguments = marea::openFoamStyleArguments(argc, argv, {"case", "help", "version"});
+    auto pointers = marea::argumentPointers(arguments);
+    try {
+        app.parse(static_cast<int>(arguments.size()), pointers.data());
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    try {
+        check(caseDir);
+    } catch (const std::exception& e) {
+        std::cerr << "\n--> marea error: " << e.what() << "\n";
+        return 1;
+    }
+    std::cout << "\nEnd\n";
+    return 0;
+}

@@ -1,0 +1,91 @@
+// Fuzz target for the dictionary readers: any byte string is a candidate case file. The
+// contract under test is the one users rely on: bad input ends in an InputError (file,
+// line, key, hint), never in another exception, a crash or undefined behaviour.
+//
+// Built with libFuzzer under clang (-fsanitize=fuzzer,address,undefined), and with gcc as a
+// plain program around FuzzDriver.cpp that replays the corpus and seeded mutations of it.
+#include "io/ControlDict.hpp"
+#include "io/Dictionary.hpp"
+#include "io/InitialFields.hpp"
+#include "io/InputError.hpp"
+#include "io/ParticleDict.hpp"
+#include "io/PhysicalProperties.hpp"
+#include "io/SphSchemes.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <typeinfo>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A scratch case, made once per process, for the readers that look at the case directory:
+// particleDict's geometry file, and the readers that only read files (0/U, 0/p, constant/g).
+const fs::path& scratchCase()
+{
+    static const fs::path dir = [] {
+        const fs::path d = fs::temp_directory_path() / ("marea-fuzz-" + std::to_string(::getpid()));
+        fs::create_directories(d / "system");
+        fs::create_directories(d / "constant");
+        fs::create_directories(d / "0");
+        std::ofstream(d / "system" / "geometry.geo") << "Point(1) = {0, 0, 0};\n";
+        std::atexit([] {
+            std::error_code ignored;
+            fs::remove_all(fs::temp_directory_path() / ("marea-fuzz-" + std::to_string(::getpid())), ignored);
+        });
+        return d;
+    }();
+    return dir;
+}
+
+// Runs one reader; only an InputError may leave it. Anything else escapes to the fuzzer,
+// which reports it with the input as a crash.
+void expectOnlyInputError(const char* reader, const std::function<void()>& read)
+{
+    try {
+        read();
+    } catch (const marea::InputError&) {
+    } catch (const std::exception& e) {
+        std::cerr << "fuzzDictionary: " << reader << " threw a " << typeid(e).name()
+                  << " that is not an InputError: " << e.what() << "\n";
+        std::abort();
+    }
+}
+
+void writeFile(const fs::path& path, const std::string& text)
+{
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+    const std::string text(reinterpret_cast<const char*>(data), size);
+    const fs::path& caseDir = scratchCase();
+    std::optional<marea::Dictionary> dict;
+    expectOnlyInputError("Dictionary::fromString", [&] { dict = marea::Dictionary::fromString(text, "fuzz"); });
+    if (dict) {
+        expectOnlyInputError("parseControlDict", [&] { marea::parseControlDict(*dict); });
+        expectOnlyInputError("parseSphSchemes", [&] { marea::parseSphSchemes(*dict); });
+        expectOnlyInputError("parsePhysicalProperties", [&] { marea::parsePhysicalProperties(*dict); });
+        expectOnlyInputError("parseParticleDict", [&] { marea::parseParticleDict(*dict, caseDir); });
+    }
+    // The readers without a parse function read their file: give them the same bytes.
+    writeFile(caseDir / "0" / "U", text);
+    writeFile(caseDir / "0" / "p", text);
+    writeFile(caseDir / "constant" / "g", text);
+    expectOnlyInputError("readInitialField U", [&] { marea::readInitialField(caseDir, "U", 2, false); });
+    expectOnlyInputError("readInitialField p", [&] { marea::readInitialField(caseDir, "p", 1, true); });
+    expectOnlyInputError("readGravity", [&] { marea::readGravity(caseDir, 3); });
+    return 0;
+}

@@ -1,0 +1,86 @@
+"""Runtime control of a long run: SIGTERM finishes the step, writes the current time and
+ends normally; a change of system/controlDict is picked up (runTimeModifiable); a SIGKILL
+mid-run leaves only complete time directories and latestTime restarts from the newest;
+a run that blows up writes its last good state and exits 2 naming the particle."""
+import os
+import re
+import signal
+import subprocess
+import time
+from mareaCase import BIN_DIR, check, prepare, read_state, read_vtp, run, time_directories
+
+
+def start(case, *args):
+    return subprocess.Popen([os.path.join(BIN_DIR, "wcsph"), "-case", case, *args],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+
+def wait_for_times(case, count, timeout=120):
+    deadline = time.time() + timeout
+    while len(time_directories(case)) < count:
+        if time.time() > deadline:
+            raise AssertionError(f"no {count} time directories after {timeout} s")
+        time.sleep(0.05)
+
+
+# SIGTERM: the run stops cleanly with the current time written.
+case = prepare("tutorials/damBreak", "runControlSignal")
+run("genParticles", case)
+process = start(case)
+wait_for_times(case, 2)
+process.send_signal(signal.SIGTERM)
+output, _ = process.communicate(timeout=60)
+check(process.returncode == 0, f"SIGTERM: exit status 0 ({process.returncode})")
+check("Stopped at time" in output and "SIGTERM" in output and output.rstrip().endswith("End"),
+      "SIGTERM: the log says why it stopped and ends with End")
+last = time_directories(case)[-1]
+check(float(last) < 6.2, f"SIGTERM: stopped early at {last}")
+stopped = re.search(r"Stopped at time (\S+)", output).group(1)
+check(abs(float(stopped) - float(last)) < 1e-6, f"SIGTERM: the stop time {stopped} is written as {last}")
+
+# runTimeModifiable: a new endTime in controlDict ends the run there.
+case = prepare("tutorials/damBreak", "runControlModify")
+run("genParticles", case)
+process = start(case)
+wait_for_times(case, 1)
+control = f"{case}/system/controlDict"
+with open(control) as f:
+    text = f.read()
+with open(control, "w") as f:
+    f.write(text.replace("endTime:        6.2", "endTime:        0.3"))
+output, _ = process.communicate(timeout=300)
+check(process.returncode == 0, "runTimeModifiable: the run ends normally")
+check("system/controlDict changed" in output, "runTimeModifiable: the log says the dictionary was read again")
+check(time_directories(case)[-1] == "0.3", f"runTimeModifiable: it ends at the new endTime ({time_directories(case)[-1]})")
+
+# SIGKILL at any moment leaves only complete time directories; latestTime restarts.
+case = prepare("tutorials/damBreak", "runControlKill")
+run("genParticles", case)
+process = start(case, "-set", "controlDict/writeInterval=0.01")
+wait_for_times(case, 5)
+time.sleep(0.37)
+process.kill()
+process.wait()
+for t in time_directories(case):
+    points, arrays, _ = read_vtp(f"{case}/{t}/fluid.vtp")
+    read_state(f"{case}/{t}/state.h5")
+    assert len(points) == 1682, f"{t} incomplete"
+check(True, f"SIGKILL: all {len(time_directories(case))} time directories complete")
+latest = time_directories(case)[-1]
+log = run("wcsph", case, "-set", f"controlDict/endTime={float(latest) + 0.02:.6g}")
+check(f"Restarting from" in log and latest in log, f"SIGKILL: restarts from the newest time {latest}")
+check(not [d for d in os.listdir(case) if d.endswith(".writing")], "SIGKILL: the temporary directory is gone")
+
+# A blow-up: with a time step far beyond the acoustic limit the run becomes unstable.
+case = prepare("tutorials/damBreak", "runControlBlowUp")
+run("genParticles", case)
+output = run("wcsph", case, "-set", "controlDict/adjustTimeStep=no", "-set", "controlDict/deltaT=0.004",
+             expect=2)
+check(re.search(r"particle \d+ (left the domain|has a value that is not finite) at time", output) is not None,
+      "blow-up: the message names the particle and the time")
+check("writing the state before it" in output, "blow-up: the last good state is written")
+last = time_directories(case)[-1]
+state = read_state(f"{case}/{last}/state.h5")
+import numpy as np
+check(np.isfinite(state["position"]).all() and np.isfinite(state["density"]).all(),
+      f"blow-up: the last good state ({last}) is finite")
