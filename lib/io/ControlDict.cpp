@@ -6,7 +6,7 @@ ControlSettings parseControlDict(const Dictionary& dict)
 {
     dict.allowOnly({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT",
                     "adjustTimeStep", "maxCo", "maxDeltaT", "writeControl", "writeInterval",
-                    "purgeWrite", "writePrecision", "timePrecision", "runTimeModifiable",
+                    "purgeWrite", "writePrecision", "timePrecision", "runTimeModifiable", "reorderEvery",
                     "writeFormat", "functions"});
     ControlSettings s;
     s.application = dict.getString("application");
@@ -39,6 +39,7 @@ ControlSettings parseControlDict(const Dictionary& dict)
     s.writePrecision = dict.getInteger("writePrecision", 6, {1.0, 17.0});
     s.timePrecision = dict.getInteger("timePrecision", 6, {1.0, 17.0});
     s.runTimeModifiable = dict.getBool("runTimeModifiable", true);
+    s.reorderEvery = dict.getInteger("reorderEvery", 20, {0.0, 1e9});
     if (dict.has("writeFormat")) dict.getChoice("writeFormat", {"binary"});
     if (auto functions = dict.optionalSubDict("functions")) {
         for (const auto& name : functions->keys()) {

@@ -34,6 +34,7 @@ struct ControlSettings {
     int writePrecision = 6;
     int timePrecision = 6;
     bool runTimeModifiable = true;
+    int reorderEvery = 20; // steps between reorderings of the particles by cell (0: never)
     std::vector<FunctionObjectSettings> functions;
 };
 

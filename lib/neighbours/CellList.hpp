@@ -102,6 +102,9 @@ public:
     }
 
     bool periodic() const { return anyPeriodic_; }
+    // Particle indices in cell order, from the last build: the order that keeps neighbours
+    // close in memory.
+    const std::vector<std::uint32_t>& sortedIndices() const { return sorted_; }
     std::int64_t cellCount() const { return cellCount_; }
 
 private:

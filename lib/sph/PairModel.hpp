@@ -52,6 +52,8 @@ struct RateFields {
     std::vector<Vector<Dim>> xsph;         // XSPH velocity correction (eq. 32), fluid only
     std::vector<double> temperatureRate;   // dT/dt with conduction
     double maxAcceleration = 0.0;          // over fluid particles, for the force criterion
+    std::vector<double> pressureTerm;      // scratch of the pair loop: P/rho^2 per particle
+    std::vector<double> volume;            // and m/rho
 
     void resize(std::size_t n)
     {

@@ -22,6 +22,10 @@ public:
         advance(p, dt, rates, wallDensityFloor);
     }
 
+    // The state is saved at the start of each step, so a reorder between steps needs nothing.
+    template <class Reorder>
+    void permute(Reorder&) {}
+
     // The state at the start of the last step, for writing the last good state.
     void restoreStart(ParticleSet<Dim>& p) const { start_.restore(p); }
 

@@ -312,9 +312,25 @@ void Simulation<Dim>::printHeader(std::ostream& log) const
     fmt::print(log, "Integrator  : {}, maxCo {}\n\n", integratorName(s.integrator), setup_.control.maxCo);
 }
 
+// Between steps, from the cell list of the last evaluation (same positions): particles,
+// their rates and the integrator's history move together.
+template <int Dim>
+void Simulation<Dim>::reorderParticles()
+{
+    const PhaseTimer timer(phases_.neighbourSearch);
+    reordering_.compute(cells_, particles_.fluidCount, particles_.size());
+    reordering_.apply(particles_);
+    reordering_.permute(rates_.acceleration, reordering_.vectorScratch());
+    reordering_.permute(rates_.xsph, reordering_.vectorScratch());
+    reordering_.permute(rates_.densityRate, reordering_.doubleScratch());
+    reordering_.permute(rates_.temperatureRate, reordering_.doubleScratch());
+    std::visit([&](auto& integrator) { integrator.permute(reordering_); }, integrator_);
+}
+
 template <int Dim>
 void Simulation<Dim>::advance(double dt)
 {
+    if (control_.reorderEvery > 0 && step_ % control_.reorderEvery == 0) reorderParticles();
     std::visit(
         [&](auto& integrator) {
             integrator.step(particles_, dt, setup_.physics.rho0, rates_, [&](RateFields<Dim>& r) { evaluateRates(r); });
@@ -426,6 +442,26 @@ RunSummary Simulation<Dim>::run(std::ostream& log)
                static_cast<double>(summary.steps) * static_cast<double>(particles_.size()) /
                    std::max(summary.wallSeconds, 1e-9));
     return summary;
+}
+
+template <int Dim>
+RunSummary Simulation<Dim>::runSteps(long long steps)
+{
+    const auto wallStart = Clock::now();
+    phases_ = {};
+    evaluateRates(rates_);
+    for (long long k = 0; k < steps; ++k) {
+        if (control_.adjustTimeStep) deltaT_ = chooseTimeStep(stepInputs_, maxFluidSpeed(), rates_.maxAcceleration).deltaT;
+        advance(deltaT_);
+    }
+    return {time_, steps, 0, secondsSince(wallStart), phases_};
+}
+
+template <int Dim>
+void Simulation<Dim>::writeTime(std::ostream& log)
+{
+    if (!writer_) writer_.emplace(setup_.caseDir, setup_.caseName);
+    write(log);
 }
 
 template class Simulation<2>;

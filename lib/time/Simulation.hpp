@@ -6,6 +6,7 @@
 #include "io/TimeDirectoryWriter.hpp"
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"
+#include "particles/Reordering.hpp"
 #include "sph/EquationOfState.hpp"
 #include "sph/KernelRegistry.hpp"
 #include "sph/PairModel.hpp"
@@ -64,10 +65,18 @@ public:
 
     RunSummary run(std::ostream& log);
 
+    // For benchmarks: `steps` time steps from the current state with no output, no function
+    // objects and no log. The phase times count from the call.
+    RunSummary runSteps(long long steps);
+
+    // Writes the current state as a time directory (for timing the output).
+    void writeTime(std::ostream& log);
+
     const ParticleSet<Dim>& particles() const { return particles_; }
 
 private:
     void advance(double dt);
+    void reorderParticles();
     void writeLastGoodState(double time, long long step, std::ostream& log);
     void evaluateRates(RateFields<Dim>& rates);
     void updatePressure();
@@ -90,6 +99,7 @@ private:
     TimeStepInputs stepInputs_;
     ControlSettings control_; // may change during the run (runTimeModifiable)
     PhaseSeconds phases_;
+    Reordering<Dim> reordering_;
     std::vector<double> scratch_;
     WallFields<Dim> walls_;
     double time_;

@@ -34,6 +34,17 @@ public:
         std::swap(previous_, current_);
     }
 
+    // After the particles were reordered: the previous state follows them.
+    template <class Reorder>
+    void permute(Reorder& reorder)
+    {
+        if (previous_.velocity.empty()) return;
+        reorder.permute(previous_.position, reorder.vectorScratch());
+        reorder.permute(previous_.velocity, reorder.vectorScratch());
+        reorder.permute(previous_.density, reorder.doubleScratch());
+        if (!previous_.temperature.empty()) reorder.permute(previous_.temperature, reorder.doubleScratch());
+    }
+
     // The state at the start of the last step, for writing the last good state.
     void restoreStart(ParticleSet<Dim>& p) const { previous_.restore(p); }
 

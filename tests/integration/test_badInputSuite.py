@@ -148,7 +148,7 @@ restart = ["-set", "controlDict/endTime=0.02"]
 for what, name, edit, pattern in solver_cases:
     with Edited(f"{case}/{name}", **edit):
         expect_failure(what, "wcsph", case, pattern, *restart, status=1)
-        expect_failure(what, "checkCase", case, pattern, *restart[:0])
+        expect_failure(what, "checkCase", case, pattern, *restart)
 
 # ---- Damaged particle and state files.
 particles = f"{const}/particles.h5"
@@ -175,15 +175,15 @@ for what, damage in [("truncated", lambda b: b[: len(b) // 2]),
     with open(state, "wb") as f:
         f.write(damage(good))
     expect_failure(f"{what} state.h5", "wcsph", case, r"0\.01/state\.h5", *restart, status=1)
-    expect_failure(f"{what} state.h5", "checkCase", case, r"0\.01/state\.h5", *restart[:0])
+    expect_failure(f"{what} state.h5", "checkCase", case, r"0\.01/state\.h5", *restart)
 shutil.move(f"{case}/state.h5.good", state)
 
 # ---- A case wcsph cannot write into. chmod -w stops no one running as root (as in CI
 # containers), so a FILE where the next time directory must go is what really tests it:
 # the run must stop with a message naming it, and keep every written time.
-blocker = f"{case}/0.015"
+blocker = f"{case}/0.02"  # restarting from 0.01 to endTime 0.02 writes 0.02
 write(blocker, "not a directory\n")
-expect_failure("time directory blocked by a file", "wcsph", case, r"0\.015", *restart)
+expect_failure("time directory blocked by a file", "wcsph", case, r"0\.02", *restart)
 check(read(blocker) == "not a directory\n", "the file in the way is left alone")
 os.remove(blocker)
 

@@ -21,7 +21,9 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <string>
 #include <thread>
+#include <vector>
 
 namespace fs = std::filesystem;
 using marea::InputError;
@@ -106,9 +108,13 @@ double writeCount(const marea::ControlSettings& c, double span, double steps, do
     }
 }
 
-void check(const fs::path& caseDir)
+void check(const fs::path& caseDir, const std::vector<std::string>& sets)
 {
-    const marea::ParticleSettings settings = marea::readParticleDict(caseDir);
+    marea::OverrideMap overrides;
+    for (const auto& s : sets) marea::addOverride(overrides, s);
+    const auto particleOverrides = overrides.find("system/particleDict");
+    const marea::ParticleSettings settings = marea::readParticleDict(
+        caseDir, particleOverrides == overrides.end() ? std::vector<marea::Override>{} : particleOverrides->second);
     const fs::path particlesPath = caseDir / "constant" / "particles.h5";
     const bool generated = fs::exists(particlesPath);
     // Without a particle file the counts come from generating in memory, as genParticles
@@ -116,7 +122,7 @@ void check(const fs::path& caseDir)
     const marea::ParticleFileData file = generated ? marea::readParticleFile(particlesPath)
                                                    : marea::generateParticles(settings, caseDir);
     if (generated) checkParticlesMatchDict(file, settings);
-    const marea::CaseSetup setup = marea::readCase(caseDir, file.dimension, {});
+    const marea::CaseSetup setup = marea::readCase(caseDir, file.dimension, overrides);
     const auto types = marea::functionObjectTypes();
     for (const auto& f : setup.control.functions)
         if (std::find(types.begin(), types.end(), f.type) == types.end())
@@ -175,11 +181,15 @@ void check(const fs::path& caseDir)
 int main(int argc, char** argv)
 {
     fs::path caseDir = ".";
+    std::vector<std::string> sets;
     CLI::App app{"checkCase: validates the dictionaries and the particle file of a case without running "
                  "or writing anything, and prints a summary of the run."};
     app.add_option("--case", caseDir, "case directory (default: the current one)");
+    app.add_option("--set", sets, "check with a dictionary entry overridden, as wcsph -set does, e.g. "
+                                  "-set controlDict/endTime=0.1")
+        ->allow_extra_args(false);
     app.set_version_flag("--version", MAREA_VERSION);
-    auto arguments = marea::openFoamStyleArguments(argc, argv, {"case", "help", "version"});
+    auto arguments = marea::openFoamStyleArguments(argc, argv, {"case", "set", "help", "version"});
     auto pointers = marea::argumentPointers(arguments);
     try {
         app.parse(static_cast<int>(arguments.size()), pointers.data());
@@ -187,7 +197,7 @@ int main(int argc, char** argv)
         return app.exit(e);
     }
     try {
-        check(caseDir);
+        check(caseDir, sets);
     } catch (const std::exception& e) {
         std::cerr << "\n--> marea error: " << e.what() << "\n";
         return 1;
