@@ -1,4 +1,4 @@
-foreach(app solvers/wcsph utilities/genParticles utilities/benchmarkOutput
+foreach(app solvers/wcsph utilities/genParticles utilities/benchmarkOutput utilities/benchmark
             utilities/listTimes utilities/cloneCase utilities/checkCase)
   add_subdirectory(${app})
 endforeach()

@@ -1,0 +1,167 @@
+"""Heat conduction in the seed's cavity (section 5.2): marea's temperature of the water at
+rest against the exact Fourier series, the centre against time and the horizontal centreline
+at several times.
+
+    python3 plotHeatConduction.py [case]        (default: the current directory)
+
+Reference: the square L x L at T0 whose four walls are held at Tw from t = 0 on; the heat
+equation dT/dt = alpha (d2T/dx2 + d2T/dy2), alpha = k/(rho0 Cv), has the product series
+(Carslaw, H. S. & Jaeger, J. C. (1959), Conduction of Heat in Solids, 2nd ed., Oxford,
+section 6.3)
+
+    T(x, y, t) = Tw + (T0 - Tw) sum_{m, n odd} 16/(m n pi^2) sin(m pi x/L) sin(n pi y/L)
+                                  exp(-alpha pi^2 (m^2 + n^2) t/L^2)
+
+(m, n < 400 here). Where is the wall? The wall surface is the box's sides x, y = 0 and L,
+with the first fluid row dx/2 inside. But marea's fixed-temperature walls are the three
+lattice rows behind the surface (at dx/2, 3 dx/2, 5 dx/2 behind it) all held at Tw, and the
+discrete conduction then has its isothermal boundary at the first wall row, dx/2 behind the
+surface (a ghost row held at Tw is where T = Tw, as in a finite-difference scheme): measured,
+the decay rate of the run is that of the cavity of side L + dx (0.52 dx at both dx = L/40
+and L/20). The series is therefore evaluated on the cavity of side L_T = L + dx centred on the
+water (WALL = "rows"); WALL = "surface" gives the series of side L, from which marea differs
+by the first-order boundary offset (-2.4% of T0 - Tw at the centre at t = 0.3 s, dx = L/40).
+The error at a time is the centre temperature's difference from the series, relative to
+|T0 - Tw|; the root-mean-square difference over all fluid particles is printed too.
+
+Writes postProcessing/centre/centreT.dat (t, marea, series) and heatConduction.png.
+"""
+import math
+import os
+import sys
+
+import numpy as np
+
+L = 1e-3                          # m, the cavity's side (system/particleDict)
+RHO0, CV, K = 1000.0, 4181.3, 0.58  # constant/physicalProperties
+ALPHA = K / (RHO0 * CV)           # 1.387e-7 m^2/s
+T0, TW = 20.0, 60.0               # C, water and walls (0/T)
+TIMES = [0.1, 0.3, 0.6, 1.0]      # s, compared
+WALL = "rows"                     # "rows": isothermal at the first wall row; "surface": at x, y = 0, L
+
+
+def case_dx(case):
+    with open(os.path.join(case, "system", "particleDict")) as f:
+        for line in f:
+            key, _, value = line.partition("#")[0].partition(":")
+            if key.strip() == "dx":
+                return float(value)
+    raise SystemExit(f"no dx in {case}/system/particleDict")
+
+
+def exact(x, y, t, dx=0.0, terms=400):
+    """The series at (x, y, t), its isothermal sides dx/2 outside the wall surface."""
+    LT = L + dx
+    x = np.asarray(x, dtype=float) + dx / 2
+    y = np.asarray(y, dtype=float) + dx / 2
+    k = np.arange(1, terms, 2)
+    sx = np.sin(np.multiply.outer(x, k) * math.pi / LT) / k   # (..., m)
+    sy = np.sin(np.multiply.outer(y, k) * math.pi / LT) / k   # (..., n)
+    decay = np.exp(-ALPHA * math.pi**2 * np.add.outer(k**2, k**2) * t / LT**2)  # (m, n)
+    s = np.einsum("...m,mn,...n->...", sx, decay, sy)
+    return TW + (T0 - TW) * 16 / math.pi**2 * s
+
+
+def time_directories(case):
+    names = []
+    for name in os.listdir(case):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        if name != "0" and os.path.isfile(os.path.join(case, name, "state.h5")):
+            names.append((t, name))
+    return sorted(names)
+
+
+def fluid_temperature(path):
+    import h5py
+    with h5py.File(path, "r") as f:
+        fluid = f["kind"][()] == 0
+        return f["position"][()][fluid], f["temperature"][()][fluid], float(f.attrs["dx"])
+
+
+def centre_temperature(x, T, dx):
+    """The mean temperature of the fluid particles nearest the centre (the four around it)."""
+    r = np.hypot(x[:, 0] - L / 2, x[:, 1] - L / 2)
+    near = np.argsort(r)[:4]
+    return T[near].mean(), x[near].mean(axis=0)
+
+
+def errors(case, times=TIMES, wall=WALL):
+    """[(t, centre marea, centre series, error / |T0 - Tw|, rms error / |T0 - Tw|)]."""
+    d = case_dx(case) if wall == "rows" else 0.0
+    written = time_directories(case)
+    out = []
+    for t in times:
+        match = [name for tt, name in written if abs(tt - t) <= 1e-6 * t]
+        if not match:
+            raise SystemExit(f"{case}: no time directory {t}")
+        x, T, dx = fluid_temperature(os.path.join(case, match[0], "state.h5"))
+        tc, xc = centre_temperature(x, T, dx)
+        te = exact(xc[0], xc[1], t, d)
+        rms = math.sqrt(np.mean((T - exact(x[:, 0], x[:, 1], t, d)) ** 2))
+        out.append((t, tc, float(te), (tc - te) / abs(T0 - TW), rms / abs(T0 - TW)))
+    return out
+
+
+def main():
+    case = sys.argv[1] if len(sys.argv) > 1 else "."
+    latest = time_directories(case)[-1][0]
+    times = [t for t in TIMES if t <= latest * (1 + 1e-9)]
+    d = case_dx(case)
+    for wall in ("rows", "surface"):
+        print(f"series with the isothermal sides at the {'first wall rows' if wall == 'rows' else 'wall surface'}:")
+        for t, tc, te, err, rms in errors(case, times, wall):
+            print(f"  t = {t:<4g} s: centre {tc:.3f} C, series {te:.3f} C: {100 * err:+.2f}% of T0 - Tw; "
+                  f"rms over the fluid {100 * rms:.2f}%")
+
+    probe = os.path.join(case, "postProcessing", "centre", "0", "centre.dat")
+    tp, Tp = None, None
+    if os.path.isfile(probe):
+        data = np.loadtxt(probe, comments="#", ndmin=2)
+        tp, Tp = data[:, 0], data[:, 1]
+        out = os.path.join(case, "postProcessing", "centre")
+        np.savetxt(os.path.join(out, "centreT.dat"),
+                   np.column_stack([tp, Tp, [exact(L / 2, L / 2, t, d) if t > 0 else T0 for t in tp]]),
+                   header="centre temperature: t[s] T_marea[C] T_series[C] (series: Carslaw & Jaeger 1959, "
+                          "isothermal sides at the first wall rows, side L + dx)")
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.3))
+    ts = np.linspace(0.005, max(latest, 0.01), 200)
+    a1.plot(ts, [exact(L / 2, L / 2, t, d) for t in ts], "k-", lw=1, label="Fourier series, side L + dx")
+    a1.plot(ts, [exact(L / 2, L / 2, t) for t in ts], "k:", lw=1, label="Fourier series, side L")
+    if tp is not None:
+        a1.plot(tp[::2], Tp[::2], "o", ms=3.5, mfc="none", label="marea (probe at the centre)")
+    a1.set_xlabel("t [s]")
+    a1.set_ylabel("T at the centre [C]")
+    a1.set_title("Centre of the cavity")
+    a1.legend()
+    a1.grid(alpha=0.3)
+    written = dict((t, name) for t, name in time_directories(case))
+    for k, t in enumerate(times):
+        name = [n for tt, n in written.items() if abs(tt - t) <= 1e-6 * t][0]
+        x, T, dx = fluid_temperature(os.path.join(case, name, "state.h5"))
+        row = np.abs(x[:, 1] - (L - dx) / 2) < 0.25 * dx   # the row just below the centre
+        order = np.argsort(x[row, 0])
+        xr, Tr = x[row, 0][order], T[row][order]
+        xx = np.linspace(-d / 2, L + d / 2, 201)
+        a2.plot(xx / L, exact(xx, x[row, 1].mean(), t, d), "-", color=f"C{k}", lw=1)
+        a2.plot(xr / L, Tr, "o", color=f"C{k}", ms=3.5, mfc="none", label=f"t = {t:g} s")
+    a2.plot([], [], "k-", lw=1, label="Fourier series, side L + dx")
+    a2.set_xlabel("x / L")
+    a2.set_ylabel("T [C]")
+    a2.set_title("Along the row just below y = L/2")
+    a2.legend(fontsize=8)
+    a2.grid(alpha=0.3)
+    fig.suptitle("Heat conduction in the cavity, walls at 60 C, water from 20 C: marea and the exact series")
+    fig.tight_layout()
+    fig.savefig(os.path.join(case, "heatConduction.png"), dpi=120)
+    print("wrote heatConduction.png and postProcessing/centre/centreT.dat")
+
+
+if __name__ == "__main__":
+    main()
