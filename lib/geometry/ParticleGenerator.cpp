@@ -167,6 +167,36 @@ void append(GeneratedParticles& out, const RegionParticles& particles, std::int3
     }
 }
 
+// Along a periodic axis the domain's upper face is its lower face: a particle there (a wall
+// sampled to both ends of a periodic channel) is the image of one at the lower face.
+void dropPeriodicImages(GeneratedParticles& out, double dx)
+{
+    const auto dim = static_cast<std::size_t>(out.dimension);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        bool image = false;
+        for (std::size_t d = 0; d < dim; ++d)
+            image = image || (d < out.periodic.size() && out.periodic[d] &&
+                              out.position[i * dim + d] >= out.domainMax[d] - 1e-6 * dx);
+        if (image) continue;
+        for (std::size_t d = 0; d < dim; ++d) {
+            out.position[kept * dim + d] = out.position[i * dim + d];
+            out.normal[kept * dim + d] = out.normal[i * dim + d];
+        }
+        out.mass[kept] = out.mass[i];
+        out.kind[kept] = out.kind[i];
+        out.region[kept] = out.region[i];
+        ++kept;
+    }
+    out.position.resize(kept * dim);
+    out.normal.resize(kept * dim);
+    out.mass.resize(kept);
+    out.kind.resize(kept);
+    out.region.resize(kept);
+    out.id.resize(kept);
+    for (std::size_t i = 0; i < kept; ++i) out.id[i] = static_cast<std::int64_t>(i);
+}
+
 void setDomain(GeneratedParticles& out, const ParticleSettings& s)
 {
     const auto dim = static_cast<std::size_t>(s.dimension);
@@ -280,6 +310,7 @@ GeneratedParticles generateParticles(const ParticleSettings& s, double rho0)
         out.regionKinds.push_back(static_cast<std::uint8_t>(r.kind));
     }
     setDomain(out, s);
+    dropPeriodicImages(out, s.dx);
     checkFluidClearOfWalls(out, s);
     return out;
 }

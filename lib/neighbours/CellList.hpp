@@ -1,9 +1,11 @@
 #pragma once
-// Cell-linked list: the domain cut into cells at least the kernel support wide, particles
-// sorted by cell with a counting sort (count, exclusive scan, scatter: O(N), no allocation
-// after the first build). A neighbour query visits the 3^Dim cells around a point, each row
-// of cells as one contiguous range. Along a periodic axis the cells wrap around, and the
-// query hands each candidate with the shift that brings it next to the point.
+// Cell-linked list: the domain cut into cells of 1/cellsPerRadius of the search radius,
+// particles sorted by cell with a counting sort (count, exclusive scan, scatter: O(N), no
+// allocation after the first build). A neighbour query visits the (2 reach + 1)^Dim cells
+// around a point, each row of cells as one contiguous range; with two cells per radius the
+// cells visited cover 25 h^2 instead of 36 h^2 around a 2h support in 2D, so fewer
+// candidates are rejected. Along a periodic axis the cells wrap around, and the query hands
+// each candidate with the shift that brings it next to the point.
 #include "core/Vector.hpp"
 
 #include <algorithm>
@@ -19,17 +21,18 @@ namespace marea {
 template <int Dim>
 class CellList {
 public:
-    CellList(const Vector<Dim>& lower, const Vector<Dim>& upper, double cellSize,
-             std::array<bool, Dim> periodic = {})
-        : lower_(lower), periodic_(periodic)
+    CellList(const Vector<Dim>& lower, const Vector<Dim>& upper, double radius,
+             std::array<bool, Dim> periodic = {}, int cellsPerRadius = 1)
+        : lower_(lower), periodic_(periodic), reach_(cellsPerRadius)
     {
+        const double cellSize = radius / cellsPerRadius;
         cellCount_ = 1;
         for (int d = 0; d < Dim; ++d) {
             const double extent = upper[d] - lower[d];
             // A periodic axis holds a whole number of cells, so the cells tile the period.
             cells_[d] = periodic[d] ? static_cast<std::int64_t>(std::floor(extent / cellSize))
                                     : std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(extent / cellSize)));
-            if (periodic[d] && cells_[d] < 3)
+            if (periodic[d] && cells_[d] < 2 * reach_ + 1)
                 throw std::invalid_argument("a periodic axis must be at least three kernel supports long");
             invCell_[d] = periodic[d] ? static_cast<double>(cells_[d]) / extent : 1.0 / cellSize;
             period_[d] = extent;
@@ -74,18 +77,18 @@ public:
             return;
         }
         const Vector<Dim> noShift = Vector<Dim>::Zero();
-        const std::int64_t x0 = std::max<std::int64_t>(c[0] - 1, 0);
-        const std::int64_t x1 = std::min<std::int64_t>(c[0] + 1, cells_[0] - 1);
+        const std::int64_t x0 = std::max<std::int64_t>(c[0] - reach_, 0);
+        const std::int64_t x1 = std::min<std::int64_t>(c[0] + reach_, cells_[0] - 1);
         auto visitRow = [&](std::int64_t rowOffset) {
             const std::uint32_t begin = cellStart_[static_cast<std::size_t>(rowOffset + x0)];
             const std::uint32_t end = cellStart_[static_cast<std::size_t>(rowOffset + x1 + 1)];
             for (std::uint32_t k = begin; k < end; ++k) f(static_cast<std::size_t>(sorted_[k]), noShift);
         };
-        const std::int64_t y0 = std::max<std::int64_t>(c[1] - 1, 0), y1 = std::min<std::int64_t>(c[1] + 1, cells_[1] - 1);
+        const std::int64_t y0 = std::max<std::int64_t>(c[1] - reach_, 0), y1 = std::min<std::int64_t>(c[1] + reach_, cells_[1] - 1);
         if constexpr (Dim == 2) {
             for (std::int64_t y = y0; y <= y1; ++y) visitRow(y * cells_[0]);
         } else {
-            const std::int64_t z0 = std::max<std::int64_t>(c[2] - 1, 0), z1 = std::min<std::int64_t>(c[2] + 1, cells_[2] - 1);
+            const std::int64_t z0 = std::max<std::int64_t>(c[2] - reach_, 0), z1 = std::min<std::int64_t>(c[2] + reach_, cells_[2] - 1);
             for (std::int64_t z = z0; z <= z1; ++z)
                 for (std::int64_t y = y0; y <= y1; ++y) visitRow((z * cells_[1] + y) * cells_[0]);
         }
@@ -112,7 +115,7 @@ private:
     void forEachPeriodicCandidate(const std::int64_t (&c)[Dim], F& f) const
     {
         std::array<int, Dim> offset;
-        offset.fill(-1);
+        offset.fill(-reach_);
         while (true) {
             std::int64_t index = 0, stride = 1;
             bool inside = true;
@@ -137,7 +140,7 @@ private:
                     f(static_cast<std::size_t>(sorted_[s]), shift);
             }
             int d = 0;
-            while (d < Dim && offset[d] == 1) offset[d++] = -1;
+            while (d < Dim && offset[d] == reach_) offset[d++] = -reach_;
             if (d == Dim) break;
             ++offset[d];
         }
@@ -157,6 +160,7 @@ private:
 
     Vector<Dim> lower_;
     std::array<bool, Dim> periodic_;
+    int reach_;
     bool anyPeriodic_ = false;
     double invCell_[Dim];
     double period_[Dim];

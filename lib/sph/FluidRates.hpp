@@ -72,19 +72,22 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
             const double r = std::sqrt(r2);
             const bool fluidNeighbour = j < nFluid;
             if (fluidNeighbour || model.wallsInSums) {
-                const Vector<Dim> gradW = (r > 0.0 ? kernel.derivative(r) / r : 0.0) * rij;
+                double w = 0.0, dWdr = 0.0;
+                kernel.evaluate(r, w, dWdr);
+                const Vector<Dim> gradW = (r > 0.0 ? dWdr / r : 0.0) * rij;
                 const Vector<Dim> vij = vi - v[j];
                 const double mj = mass[j];
-                divergence += volume[j] * vij.dot(gradW);
-                acc -= (mj * ((fluidNeighbour ? pTermi : pTermiWall) + pTerm[j])) * gradW;
-                if (fluidNeighbour) {
-                    acc += Visc::term(model.viscosity, mj, rhoi, rho[j], rij, r2, vij, gradW);
-                    if (xsphOn) xsph -= (volume[j] * kernel.value(r)) * vij;
-                } else {
-                    const Vector<Dim> vijWall = vi - wallVelocity[j - nFluid];
-                    acc += Visc::term(model.viscosity, mj, rhoi, rho[j], rij, r2, vijWall, gradW);
-                }
                 const double rDotGrad = rij.dot(gradW); // r W'(r) < 0
+                divergence += volume[j] * vij.dot(gradW);
+                // The viscous velocity of a wall particle may differ from the one continuity
+                // sees (the no-slip mirror of the generalised wall).
+                const Vector<Dim> vijViscous = fluidNeighbour ? vij : Vector<Dim>(vi - wallVelocity[j - nFluid]);
+                const double pressure = (fluidNeighbour ? pTermi : pTermiWall) + pTerm[j] +
+                                        Visc::pi(model.viscosity, rhoi, rho[j], vijViscous.dot(rij), r2);
+                acc -= (mj * pressure) * gradW;
+                if constexpr (Visc::laminar)
+                    acc += Visc::laminarFactor(model.viscosity, mj, rhoi, rho[j], rDotGrad, r2) * vijViscous;
+                if (xsphOn && fluidNeighbour) xsph -= (volume[j] * w) * vij;
                 if (diffusionOn && fluidNeighbour) {
                     double difference = rho[j] - rhoi;
                     if (fourtakas) {

@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <fmt/ranges.h>
 #include <omp.h>
 
 #include <chrono>
@@ -124,7 +125,7 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
       domainMax_(toVector<Dim>(domain.max)), kernel_(makeKernel<Dim>(setup.schemes.kernel, particles_.h)),
       viscosity_(makeViscosity(setup.schemes.viscosity)), eos_(makeEquationOfState(setup.physics)),
       cells_(domainMin_, domainMax_, std::visit([](const auto& k) { return k.radius(); }, kernel_),
-             periodicAxes<Dim>(domain)),
+             periodicAxes<Dim>(domain), 2),
       integrator_(makeIntegrator<Dim>(setup.schemes)), control_(setup.control), time_(startTime), step_(startStep),
       deltaT_(setup.control.deltaT)
 {
@@ -147,10 +148,13 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
                                                         : phys.c0 * phys.c0 * phys.rho0;
     model_.eosGamma = phys.eos == EquationOfStateType::tait ? phys.gamma : 1.0;
     model_.conduction = s.energy == EnergyModel::conduction;
-    if (model_.conduction) model_.conductionScale = 2.0 * *phys.k / *phys.Cv;
+    if (model_.conduction) {
+        model_.conductionScale = 2.0 * *phys.k / *phys.Cv;
+    }
     stepInputs_ = {setup.control.maxCo, h, phys.c0,
                    s.viscosity == ViscosityModel::morris || s.viscosity == ViscosityModel::morrisArtificial ? phys.nu : 0.0,
-                   setup.control.maxDeltaT};
+                   setup.control.maxDeltaT,
+                   model_.conduction ? *phys.k / (phys.rho0 * *phys.Cv) : 0.0};
     rates_.resize(particles_.size());
     walls_.viscousVelocity.assign(particles_.velocity.begin() + static_cast<std::ptrdiff_t>(particles_.fluidCount),
                                   particles_.velocity.end());
@@ -181,7 +185,7 @@ template <int Dim>
 void Simulation<Dim>::initialiseWallDensity()
 {
     auto& p = particles_;
-    if (const auto lost = cells_.build(p.position)) checkParticles();
+    buildCells();
     const double rho0 = setup_.physics.rho0;
     std::visit(
         [&](const auto& kernel, const auto& eos) {
@@ -203,6 +207,19 @@ void Simulation<Dim>::initialiseWallDensity()
             }
         },
         kernel_, eos_);
+}
+
+// A particle outside the grid would leave the cell list incomplete: never go on with one.
+template <int Dim>
+void Simulation<Dim>::buildCells()
+{
+    const auto outside = cells_.build(particles_.position);
+    if (!outside) return;
+    checkParticles(); // names the fluid particle that left
+    const std::size_t i = *outside;
+    throw RunError(fmt::format("wall particle {} at ({}) lies outside the domain of constant/particles.h5\n"
+                               "    hint: widen 'domain' in system/particleDict and run genParticles again",
+                               particles_.id[i], fmt::join(particles_.position[i].data(), particles_.position[i].data() + Dim, " ")));
 }
 
 template <int Dim>
@@ -236,7 +253,7 @@ void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
         const PhaseTimer timer(phases_.neighbourSearch);
         if (cells_.periodic())
             for (std::size_t i = 0; i < particles_.fluidCount; ++i) cells_.wrap(particles_.position[i]);
-        if (cells_.build(particles_.position)) checkParticles();
+        buildCells();
     }
     const PhaseTimer timer(phases_.pairLoops);
     if (setup_.schemes.densityEquation == DensityEquation::summation)

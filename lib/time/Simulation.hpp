@@ -82,6 +82,7 @@ private:
     void updatePressure();
     void initialiseWallDensity();
     void checkParticles() const;
+    void buildCells();
     double maxFluidSpeed() const;
     void write(std::ostream& log);
     void printHeader(std::ostream& log) const;

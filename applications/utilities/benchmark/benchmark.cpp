@@ -453,9 +453,11 @@ void printSummary(const std::vector<SizeResult>& results, const std::vector<int>
     for (const auto& r : results) {
         if (r.writeSeconds < 0.0 || r.threads != results.front().threads) continue;
         const double per1M = r.writeSeconds * 1e6 / static_cast<double>(r.total());
+        // Below some 500k particles the fixed cost of opening files dominates: no verdict.
         fmt::print("  writing one time directory of {} particles: {:.3f} s, {:.1f} MB ({:.3f} s per 1M particles, "
-                   "target < 1 s at 1M): {}\n",
-                   r.total(), r.writeSeconds, static_cast<double>(r.writeBytes) / 1e6, per1M, verdict(per1M < 1.0));
+                   "target < 1 s at 1M){}\n",
+                   r.total(), r.writeSeconds, static_cast<double>(r.writeBytes) / 1e6, per1M,
+                   r.total() >= 500000 ? fmt::format(": {}", verdict(per1M < 1.0)) : std::string());
     }
 }
 

@@ -32,6 +32,22 @@ public:
     }
 
     // dW/dr; the gradient is derivative(r) * (x_i - x_j) / r.
+    // Value and derivative together, for the pair loop that needs both.
+    void evaluate(double r, double& w, double& dwdr) const
+    {
+        const double q = r * invH_;
+        if (q < 1.0) {
+            w = sigma_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+            dwdr = sigma_ * invH_ * (-3.0 * q + 2.25 * q * q);
+        } else if (q < 2.0) {
+            const double s = 2.0 - q;
+            w = sigma_ * 0.25 * s * s * s;
+            dwdr = -sigma_ * invH_ * 0.75 * s * s;
+        } else {
+            w = dwdr = 0.0;
+        }
+    }
+
     double derivative(double r) const
     {
         const double q = r * invH_;

@@ -24,6 +24,13 @@ public:
         return q < supportInH ? sigma_ * (std::exp(-q * q) - tail()) : 0.0;
     }
 
+    // Value and derivative together, for the pair loop that needs both.
+    void evaluate(double r, double& w, double& dwdr) const
+    {
+        w = value(r);
+        dwdr = derivative(r);
+    }
+
     double derivative(double r) const
     {
         const double q = r * invH_;

@@ -30,6 +30,13 @@ public:
         return sigma_ * w;
     }
 
+    // Value and derivative together, for the pair loop that needs both.
+    void evaluate(double r, double& w, double& dwdr) const
+    {
+        w = value(r);
+        dwdr = derivative(r);
+    }
+
     double derivative(double r) const
     {
         const double q = r * invH_;

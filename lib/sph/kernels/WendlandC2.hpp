@@ -29,6 +29,13 @@ public:
         return sigma_ * s2 * s2 * (2.0 * q + 1.0);
     }
 
+    // Value and derivative together, for the pair loop that needs both.
+    void evaluate(double r, double& w, double& dwdr) const
+    {
+        w = value(r);
+        dwdr = derivative(r);
+    }
+
     double derivative(double r) const
     {
         const double q = r * invH_;

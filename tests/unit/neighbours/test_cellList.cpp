@@ -9,7 +9,7 @@
 using namespace marea;
 
 template <int Dim>
-void compareWithBruteForce()
+void compareWithBruteForce(int cellsPerRadius = 1)
 {
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> coordinate(0.0, 1.0);
@@ -17,7 +17,7 @@ void compareWithBruteForce()
     for (auto& p : x)
         for (int d = 0; d < Dim; ++d) p[d] = coordinate(rng);
     const double radius = 0.07;
-    CellList<Dim> cells(Vector<Dim>::Zero(), Vector<Dim>::Ones(), radius);
+    CellList<Dim> cells(Vector<Dim>::Zero(), Vector<Dim>::Ones(), radius, {}, cellsPerRadius);
     ASSERT_FALSE(cells.build(x));
     for (std::size_t i = 0; i < x.size(); i += 7) {
         std::vector<std::size_t> found, expected;
@@ -32,6 +32,8 @@ void compareWithBruteForce()
 }
 
 TEST(CellList, MatchesBruteForce2D) { compareWithBruteForce<2>(); }
+TEST(CellList, MatchesBruteForceWithTwoCellsPerRadius2D) { compareWithBruteForce<2>(2); }
+TEST(CellList, MatchesBruteForceWithTwoCellsPerRadius3D) { compareWithBruteForce<3>(2); }
 TEST(CellList, MatchesBruteForce3D) { compareWithBruteForce<3>(); }
 
 TEST(CellList, ReportsParticleOutsideAndNaN)
@@ -52,7 +54,7 @@ TEST(CellList, PeriodicMatchesMinimumImage)
     std::vector<Vector<2>> x(2000);
     for (auto& p : x) p = Vector<2>(coordinate(rng), 0.5 * coordinate(rng));
     const double radius = 0.09;
-    CellList<2> cells(Vector<2>(0.0, 0.0), Vector<2>(1.0, 0.5), radius, {true, false});
+    CellList<2> cells(Vector<2>(0.0, 0.0), Vector<2>(1.0, 0.5), radius, {true, false}, 2);
     ASSERT_FALSE(cells.build(x));
     for (std::size_t i = 0; i < x.size(); i += 5) {
         std::vector<std::pair<std::size_t, double>> found, expected;

@@ -1,0 +1,52 @@
+"""The heatConductionWalls tutorial (seed 5.2 with each wall at its own temperature: 20, 35,
+50, 80 C) at half its resolution (dx = L/20 instead of L/40) to its end time 2.5 s: the
+steady field against the Fourier series of Laplace's equation (carried in the tutorial's
+plotHeatConductionWalls.py with its source), isothermal sides at the first wall rows: the
+largest error away from the corners (the series' singular points) and the root-mean-square
+error within 2% of the wall range; no fluid particle leaves the cavity; the fluid mass is
+conserved exactly."""
+import os
+import sys
+
+import numpy as np
+from mareaCase import SOURCE_DIR, check, prepare, read_state, run, time_directories
+
+sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "heatConductionWalls"))
+import plotHeatConductionWalls as reference  # noqa: E402  (the tutorial's series and measures)
+
+TOLERANCE = 0.02      # error / wall range (measured at dx = L/20: see the tutorials' README)
+
+
+def edit(path, old, new):
+    with open(path) as f:
+        text = f.read()
+    assert old in text, f"{old!r} not in {path}"
+    with open(path, "w") as f:
+        f.write(text.replace(old, new))
+
+
+case = prepare("tutorials/heatConductionWalls", "heatConductionWalls")
+edit(f"{case}/system/particleDict", "dx:        2.5e-5", "dx:        5e-5")
+run("genParticles", case)
+run("wcsph", case, "-set", "controlDict/writeInterval=0.5")
+
+t, emax, erms, eaway, x, T, Te = reference.errors(case)
+check(eaway < TOLERANCE, f"t = {t:g} s: largest error away from the corners {100 * eaway:.2f}% of the wall "
+                         f"range (tolerance {100 * TOLERANCE:.0f}%; at the corners {100 * emax:.2f}%)")
+check(erms < TOLERANCE, f"t = {t:g} s: rms error {100 * erms:.2f}% of the wall range (tolerance {100 * TOLERANCE:.0f}%)")
+
+mass0 = None
+times = time_directories(case)
+for name in times:
+    s = read_state(f"{case}/{name}/state.h5")
+    fluid = s["kind"] == 0
+    x = s["position"][fluid]
+    inside = (x[:, 0] > 0) & (x[:, 0] < reference.L) & (x[:, 1] > 0) & (x[:, 1] < reference.L)
+    if not inside.all():
+        raise AssertionError(f"t = {name}: {np.sum(~inside)} fluid particles outside the cavity, e.g. {x[~inside][0]}")
+    mass = s["mass"][fluid].sum()
+    mass0 = mass if mass0 is None else mass0
+    if mass != mass0:
+        raise AssertionError(f"t = {name}: fluid mass {mass!r} != {mass0!r}")
+check(True, f"every fluid particle inside the cavity at all {len(times)} write times")
+check(True, f"total fluid mass {mass0} kg/m unchanged to the last bit")

@@ -1,0 +1,134 @@
+"""Heat conduction in the seed's cavity with each wall at its own temperature: marea's steady
+temperature field against the Fourier series solution of Laplace's equation.
+
+    python3 plotHeatConductionWalls.py [case]        (default: the current directory)
+
+Reference: the steady temperature in a square of side a whose side s is held at T_s solves
+Laplace's equation; by superposition of the four problems with one side at T_s and the others
+at 0 (Carslaw, H. S. & Jaeger, J. C. (1959), Conduction of Heat in Solids, 2nd ed., Oxford,
+section 5.2),
+
+    T = sum_sides T_s sum_{n odd} 4/(n pi) sin(n pi s/a) sinh(n pi d/a)/sinh(n pi),
+
+s the coordinate along the side, d = a - (the distance from the side). As in
+plotHeatConduction.py, marea's fixed-temperature wall rows make their first row, dx/2 behind
+the wall surface, the isothermal boundary: a = L + dx, centred on the water (WALL = "rows";
+"surface" gives the series with a = L). The error is the largest and the root-mean-square
+difference over all fluid particles at the last time, relative to the range of the wall
+temperatures, and the largest away from the corners (outside the squares of side CORNER L at
+them): the corners, where two wall temperatures meet, are the series' singular points, and the
+largest error is there.
+
+Writes postProcessing/steady/steady.dat (x, y, marea, series) and heatConductionWalls.png.
+"""
+import math
+import os
+import sys
+
+import numpy as np
+
+L = 1e-3                                                  # m (system/particleDict)
+WALLS = {"left": 20.0, "right": 50.0, "bottom": 35.0, "top": 80.0}   # C (0/T)
+RANGE = max(WALLS.values()) - min(WALLS.values())
+WALL = "rows"
+CORNER = 0.1                                              # corner squares left out of the
+                                                          # second largest error, fraction of L
+
+
+def case_dx(case):
+    with open(os.path.join(case, "system", "particleDict")) as f:
+        for line in f:
+            key, _, value = line.partition("#")[0].partition(":")
+            if key.strip() == "dx":
+                return float(value)
+    raise SystemExit(f"no dx in {case}/system/particleDict")
+
+
+def _side(s, d, a, terms):
+    n = np.arange(1, terms, 2)
+    arg_s = np.multiply.outer(s, n) * math.pi / a
+    arg_d = np.multiply.outer(d, n) * math.pi / a
+    # sinh(n pi d/a)/sinh(n pi), without overflow
+    ratio = np.exp(arg_d - n * math.pi) * (1 - np.exp(-2 * arg_d)) / (1 - np.exp(-2 * n * math.pi))
+    return (4 / (n * math.pi) * np.sin(arg_s) * ratio).sum(axis=-1)
+
+
+def exact(x, y, dx=0.0, terms=401):
+    a = L + dx
+    x = np.asarray(x, dtype=float) + dx / 2
+    y = np.asarray(y, dtype=float) + dx / 2
+    return (WALLS["top"] * _side(x, y, a, terms) + WALLS["bottom"] * _side(x, a - y, a, terms)
+            + WALLS["right"] * _side(y, x, a, terms) + WALLS["left"] * _side(y, a - x, a, terms))
+
+
+def latest_state(case):
+    names = []
+    for name in os.listdir(case):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        if name != "0" and os.path.isfile(os.path.join(case, name, "state.h5")):
+            names.append((t, name))
+    t, name = max(names)
+    import h5py
+    with h5py.File(os.path.join(case, name, "state.h5"), "r") as f:
+        fluid = f["kind"][()] == 0
+        return t, f["position"][()][fluid], f["temperature"][()][fluid]
+
+
+def errors(case, wall=WALL):
+    """(time, largest |error| / RANGE, rms error / RANGE, largest away from the corners / RANGE,
+    x, T marea, T series) at the last time."""
+    t, x, T = latest_state(case)
+    Te = exact(x[:, 0], x[:, 1], case_dx(case) if wall == "rows" else 0.0)
+    e = T - Te
+    cx = np.minimum(x[:, 0], L - x[:, 0]) < CORNER * L
+    cy = np.minimum(x[:, 1], L - x[:, 1]) < CORNER * L
+    away = ~(cx & cy)
+    return (t, np.abs(e).max() / RANGE, math.sqrt(np.mean(e**2)) / RANGE,
+            np.abs(e[away]).max() / RANGE, x, T, Te)
+
+
+def main():
+    case = sys.argv[1] if len(sys.argv) > 1 else "."
+    for wall in ("rows", "surface"):
+        t, emax, erms, eaway, x, T, Te = errors(case, wall)
+        print(f"t = {t:g} s, series with the isothermal sides at the "
+              f"{'first wall rows' if wall == 'rows' else 'wall surface'}: largest error "
+              f"{100 * emax:.2f}%, {100 * eaway:.2f}% away from the corners, rms {100 * erms:.2f}% "
+              f"of the wall range {RANGE:g} C")
+    t, emax, erms, eaway, x, T, Te = errors(case)
+    out = os.path.join(case, "postProcessing", "steady")
+    os.makedirs(out, exist_ok=True)
+    np.savetxt(os.path.join(out, "steady.dat"), np.column_stack([x[:, 0], x[:, 1], T, Te]),
+               header=f"steady temperature at t = {t:g} s: x[m] y[m] T_marea[C] T_series[C] "
+                      "(Laplace series, Carslaw & Jaeger 1959, sides at the first wall rows)")
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.8))
+    levels = np.arange(20, 81, 5)
+    c = a1.tricontourf(x[:, 0] / L, x[:, 1] / L, T, levels=levels, cmap="inferno")
+    a1.tricontour(x[:, 0] / L, x[:, 1] / L, Te, levels=levels, colors="w", linewidths=0.8,
+                  linestyles="--")
+    fig.colorbar(c, ax=a1, label="T [C]")
+    a1.set_aspect("equal")
+    a1.set_title(f"marea (colours) and the series (dashed), t = {t:g} s", fontsize=10)
+    a1.set_xlabel("x / L")
+    a1.set_ylabel("y / L")
+    e = a2.tricontourf(x[:, 0] / L, x[:, 1] / L, 100 * (T - Te) / RANGE, levels=21, cmap="RdBu_r")
+    fig.colorbar(e, ax=a2, label="(T - T_series) / wall range [%]")
+    a2.set_aspect("equal")
+    a2.set_title(f"error: largest {100 * emax:.2f}% (at a corner), {100 * eaway:.2f}% away from "
+                 f"the corners, rms {100 * erms:.2f}%", fontsize=9)
+    a2.set_xlabel("x / L")
+    fig.suptitle("Steady conduction, walls left 20, bottom 35, right 50, top 80 C")
+    fig.tight_layout()
+    fig.savefig(os.path.join(case, "heatConductionWalls.png"), dpi=120)
+    print("wrote heatConductionWalls.png and postProcessing/steady/steady.dat")
+
+
+if __name__ == "__main__":
+    main()
