@@ -30,3 +30,4 @@ add_test(NAME benchmarkSmoke COMMAND benchmark -sizes 2000 -steps 3 -warmup 1 -r
 set_tests_properties(benchmarkSmoke PROPERTIES LABELS integration ENVIRONMENT OMP_NUM_THREADS=1)
 marea_add_case_test(heatConduction test_heatConduction.py validation)
 marea_add_case_test(heatConductionWalls test_heatConductionWalls.py validation)
+marea_add_case_test(reordering test_reordering.py integration)
