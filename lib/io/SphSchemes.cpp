@@ -22,9 +22,10 @@ void readDensity(const Dictionary& d, SchemeSettings& s)
     }
     if (auto filter = d.optionalSubDict("filter")) {
         filter->allowOnly({"type", "every"});
-        s.densityFilter = filter->getChoice("type", {"none", "shepard"}) == "shepard"
-                              ? DensityFilter::shepard
-                              : DensityFilter::none;
+        const std::string type = filter->getChoice("type", {"none", "shepard", "mls"});
+        s.densityFilter = type == "shepard" ? DensityFilter::shepard
+                          : type == "mls"   ? DensityFilter::mls
+                                            : DensityFilter::none;
         s.filterEvery = filter->getInteger("every", 30, {1.0, 1e9});
     }
 }

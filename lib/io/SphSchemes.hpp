@@ -10,7 +10,7 @@
 namespace marea {
 
 enum class DensityEquation { continuity, summation };
-enum class DensityFilter { none, shepard };
+enum class DensityFilter { none, shepard, mls };
 enum class ViscosityModel { none, morris, artificial, morrisArtificial };
 enum class WallModel { virtualRepulsive, virtualOnly, repulsiveOnly, adami };
 enum class DiffusionModel { none, molteniColagrossi, fourtakas };

@@ -5,6 +5,7 @@
 #include "particles/ParticleSetIO.hpp"
 #include "sph/FluidRates.hpp"
 #include "sph/GeneralisedWall.hpp"
+#include "sph/MlsFilter.hpp"
 #include "sph/ShepardFilter.hpp"
 #include "sph/SummationDensity.hpp"
 #include "time/ControlDictWatcher.hpp"
@@ -316,7 +317,9 @@ void Simulation<Dim>::printHeader(std::ostream& log) const
                setup_.physics.eos == EquationOfStateType::tait ? "Tait" : "linear (Morris)");
     fmt::print(log, "Formulation : kernel {}, {} density{}, viscosity {}, walls: {}{}\n", s.kernel,
                s.densityEquation == DensityEquation::summation ? "summation" : "continuity",
-               s.densityFilter == DensityFilter::shepard ? fmt::format(" + Shepard every {} steps", s.filterEvery) : "",
+               s.densityFilter == DensityFilter::none ? std::string()
+               : fmt::format(" + {} filter every {} steps", s.densityFilter == DensityFilter::mls ? "MLS" : "Shepard",
+                             s.filterEvery),
                viscosityName(s.viscosity), wallName(s.walls),
                s.xsphEpsilon > 0.0 ? fmt::format(", XSPH epsilon {}", s.xsphEpsilon) : "");
     if (s.diffusion != DiffusionModel::none)
@@ -355,10 +358,16 @@ void Simulation<Dim>::advance(double dt)
         integrator_);
     ++step_;
     time_ += dt;
-    if (setup_.schemes.densityFilter == DensityFilter::shepard && step_ % setup_.schemes.filterEvery == 0) {
+    if (setup_.schemes.densityFilter != DensityFilter::none && step_ % setup_.schemes.filterEvery == 0) {
         const PhaseTimer timer(phases_.pairLoops);
-        std::visit([&](const auto& k) { applyShepardFilter(particles_, cells_, k, model_.wallsInSums, scratch_); },
-                   kernel_);
+        std::visit(
+            [&](const auto& k) {
+                if (setup_.schemes.densityFilter == DensityFilter::mls)
+                    applyMlsFilter(particles_, cells_, k, model_.wallsInSums, scratch_);
+                else
+                    applyShepardFilter(particles_, cells_, k, model_.wallsInSums, scratch_);
+            },
+            kernel_);
     }
     evaluateRates(rates_);
     checkParticles();

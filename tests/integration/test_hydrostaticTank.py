@@ -1,6 +1,7 @@
 """A tank at rest: a 1 m water column in a box with generalised (Adami) walls and the
-dam-break formulation otherwise. After 1 s the largest speed stays below 2% of sqrt(g H)
-and the pressure of the bottom row of fluid is within 5% of rho0 g (H - y)."""
+dam-break formulation otherwise. After 1 s the largest speed stays below 2% of sqrt(g H),
+the pressure of the bottom row of fluid is within 5% of rho0 g (H - y), and the wall
+pressure (the first wall row, dx/2 below the floor) within 2% of hydrostatic."""
 import numpy as np
 from mareaCase import check, prepare, read_state, run
 
@@ -21,3 +22,12 @@ error = abs(p[bottom].mean() / expected.mean() - 1)
 print(f"bottom-row pressure {p[bottom].mean():.1f} Pa, hydrostatic {expected.mean():.1f} Pa "
       f"(rho0 g H = {rho0 * g * H:.0f} Pa)")
 check(error < 0.05, f"bottom pressure within 5% of hydrostatic: {100 * error:.2f}%")
+
+walls = state["kind"] == 1
+xw, pw = state["position"][walls], state["pressure"][walls]
+row = (np.abs(xw[:, 1] + 0.5 * dx) < 1e-9) & (xw[:, 0] > 0.1) & (xw[:, 0] < 0.9)
+expected_wall = rho0 * g * (H + 0.5 * dx)
+wall_error = abs(pw[row].mean() / expected_wall - 1)
+print(f"wall pressure below the floor {pw[row].mean():.1f} Pa, hydrostatic {expected_wall:.1f} Pa")
+check(row.sum() > 10, f"{row.sum()} wall particles in the first row below the floor")
+check(wall_error < 0.02, f"wall pressure within 2% of hydrostatic: {100 * wall_error:.2f}%")

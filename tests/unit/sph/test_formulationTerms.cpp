@@ -4,6 +4,8 @@
 #include "sph/EquationOfState.hpp"
 #include "sph/FluidRates.hpp"
 #include "sph/KernelRegistry.hpp"
+#include "sph/MlsFilter.hpp"
+#include "sph/ShepardFilter.hpp"
 #include "time/PredictorCorrector.hpp"
 #include "time/Symplectic.hpp"
 #include "time/Verlet.hpp"
@@ -12,6 +14,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 using namespace marea;
 
@@ -218,4 +221,50 @@ TEST(Integrators, ExactForConstantAcceleration)
     checkFreeFall(PredictorCorrector<2>{});
     checkFreeFall(Symplectic<2>{});
     checkFreeFall(Verlet<2>{40});
+}
+
+TEST(MlsFilter, KeepsUniformAndLinearDensityEverywhereAndSmoothsNoise)
+{
+    // First-order consistency: a uniform and a linear density come through unchanged, also
+    // at the edges of the block where the kernel support is cut (Shepard bends a linear
+    // field there).
+    auto p = lattice(16, 16, 0.01, Vector<2>::Zero());
+    CellList<2> cells(Vector<2>(0, 0), Vector<2>(0.16, 0.16), 2 * p.h);
+    ASSERT_FALSE(cells.build(p.position));
+    const CubicSpline<2> kernel(p.h);
+    std::vector<double> scratch;
+    for (std::size_t i = 0; i < p.size(); ++i) p.mass[i] = p.density[i] * 0.01 * 0.01;
+    applyMlsFilter(p, cells, kernel, false, scratch);
+    for (std::size_t i = 0; i < p.size(); ++i) EXPECT_NEAR(p.density[i], 1000.0, 1e-9);
+
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.density[i] = 1000.0 + 50.0 * p.position[i][1];
+        p.mass[i] = p.density[i] * 0.01 * 0.01;
+    }
+    auto linear = p;
+    applyMlsFilter(linear, cells, kernel, false, scratch);
+    auto shepard = p;
+    applyShepardFilter(shepard, cells, kernel, false, scratch);
+    double mlsError = 0.0, shepardError = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        mlsError = std::max(mlsError, std::fabs(linear.density[i] - p.density[i]));
+        shepardError = std::max(shepardError, std::fabs(shepard.density[i] - p.density[i]));
+    }
+    EXPECT_LT(mlsError, 1e-9);
+    EXPECT_GT(shepardError, 1e-3) << "Shepard is only zeroth order";
+
+    // Noise on a uniform field: reduced.
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> noise(-5.0, 5.0);
+    auto noisy = lattice(16, 16, 0.01, Vector<2>::Zero());
+    for (auto& rho : noisy.density) rho += noise(rng);
+    auto spread = [](const ParticleSet<2>& q) {
+        double s = 0.0;
+        for (int a = 4; a < 12; ++a)
+            for (int b = 4; b < 12; ++b) s += std::pow(q.density[static_cast<std::size_t>(a * 16 + b)] - 1000.0, 2);
+        return std::sqrt(s / 64.0);
+    };
+    const double before = spread(noisy);
+    applyMlsFilter(noisy, cells, kernel, false, scratch);
+    EXPECT_LT(spread(noisy), 0.6 * before);
 }
