@@ -37,22 +37,23 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
         out.volume[j] = p.mass[j] / p.density[j];
         out.pressureTerm[j] = p.pressure[j] / (p.density[j] * p.density[j]);
     }
-    // Raw pointers: the compiler then knows the loop reads them only, and keeps them in registers.
-    const Vector<Dim>* const x = p.position.data();
-    const Vector<Dim>* const v = p.velocity.data();
-    const Vector<Dim>* const normal = p.normal.data();
-    const double* const mass = p.mass.data();
-    const double* const rho = p.density.data();
-    const double* const pTerm = out.pressureTerm.data();
-    const double* const volume = out.volume.data();
-    const double* const T = conduction ? p.temperature.data() : nullptr;
-    const Vector<Dim>* const wallVelocity = walls.viscousVelocity.data();
-    const std::uint8_t* const wallConducts = walls.conducts.data();
     double maxAcceleration = 0.0;
 
 #pragma omp parallel for schedule(dynamic, 256) reduction(max : maxAcceleration)
     for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(nFluid); ++ii) {
         const std::size_t i = static_cast<std::size_t>(ii);
+        // Raw pointers, declared inside the parallel loop: locals of each thread that the
+        // compiler keeps in registers (shared variables of the region would be reloaded per pair).
+        const Vector<Dim>* const x = p.position.data();
+        const Vector<Dim>* const v = p.velocity.data();
+        const Vector<Dim>* const normal = p.normal.data();
+        const double* const mass = p.mass.data();
+        const double* const rho = p.density.data();
+        const double* const pTerm = out.pressureTerm.data();
+        const double* const volume = out.volume.data();
+        const double* const T = conduction ? p.temperature.data() : nullptr;
+        const Vector<Dim>* const wallVelocity = walls.viscousVelocity.data();
+        const std::uint8_t* const wallConducts = walls.conducts.data();
         const Vector<Dim> xi = x[i];
         const Vector<Dim> vi = v[i];
         const double rhoi = rho[i];
@@ -121,6 +122,10 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t ii = static_cast<std::ptrdiff_t>(nFluid); ii < static_cast<std::ptrdiff_t>(n); ++ii) {
         const std::size_t i = static_cast<std::size_t>(ii);
+        const Vector<Dim>* const x = p.position.data();
+        const Vector<Dim>* const v = p.velocity.data();
+        const double* const rho = p.density.data();
+        const double* const volume = out.volume.data();
         out.acceleration[i].setZero();
         out.xsph[i].setZero();
         out.temperatureRate[i] = 0.0;

@@ -17,8 +17,8 @@ wall) on a 101 x 101 grid of the cavity (the lid moves to the right, so the prim
 turns clockwise and psi < 0 inside it); the centre is the grid minimum of psi refined with a
 quadratic through its neighbours.
 
-Steadiness: the centreline profiles of the last time are compared with those of the write
-time closest to two thirds of it (largest difference relative to the lid speed U).
+Steadiness: the centreline profiles of the last time t are compared with those of the write
+times closest to t/2 and 3t/4 (largest difference relative to the lid speed U).
 
 Writes, for the last time <t>,
     postProcessing/centreline/<t>/u_vertical.dat     u along x = L/2: y, u, y/L, u/U
@@ -215,13 +215,17 @@ def plot(path, a, title, reference=None):
 
 
 def steady_change(case, times, last):
-    """Largest change of the centreline profiles between the write time closest to 2/3 of the
-    last one and the last, relative to U; (t_earlier, change)."""
+    """Largest change of the centreline profiles, relative to U, over the last two quarters of
+    the run: [(t_a, t_b, change)] between the write times closest to t/2, 3t/4 and the last."""
     t_last = times[-1][0]
-    t0, name0 = min(times[:-1], key=lambda tn: abs(tn[0] - 2 * t_last / 3))
-    _, u0, v0 = centrelines(read(os.path.join(case, name0, "state.h5")))
+    picks = [min(times, key=lambda tn: abs(tn[0] - f * t_last)) for f in (0.5, 0.75)]
+    profiles = [centrelines(read(os.path.join(case, name, "state.h5")))[1:] for _, name in picks]
+    profiles.append((last["u"], last["v"]))
+    stamps = [t for t, _ in picks] + [t_last]
     U = last["state"]["U"]
-    return t0, max(np.abs(last["u"] - u0).max(), np.abs(last["v"] - v0).max()) / U
+    return [(stamps[k], stamps[k + 1], max(np.abs(profiles[k + 1][0] - profiles[k][0]).max(),
+                                           np.abs(profiles[k + 1][1] - profiles[k][1]).max()) / U)
+            for k in range(2)]
 
 
 def main():
@@ -241,9 +245,9 @@ def main():
           f"v/U on y = L/2: max {a['v'].max() / s['U']:.4f}, min {a['v'].min() / s['U']:.4f}")
     print(f"  fluid density {rmin:.2f} .. {rmax:.2f} kg/m^3")
     if len(times) > 1:
-        t0, change = steady_change(case, times, a)
-        print(f"  steady: the centreline profiles changed by at most {100 * change:.3f}% of U "
-              f"from t = {t0:g} s to t = {t_last:g} s")
+        for ta, tb, change in steady_change(case, times, a):
+            print(f"  steady? the centreline profiles changed by at most {100 * change:.2f}% of U "
+                  f"from t = {ta:g} s to t = {tb:g} s")
     plot(os.path.join(case, "shearDrivenCavity.png"), a,
          f"shear-driven cavity, Re = 1, t = {t_last:g} s: streamlines")
     print(f"wrote {out}/u_vertical.dat, v_horizontal.dat, vortexCentre.dat and shearDrivenCavity.png")

@@ -118,7 +118,8 @@ const char* integratorName(IntegratorType t)
     return "";
 }
 
-// Rate evaluations inside one step, besides the one Simulation::advance makes at its end.
+// Rate evaluations per step: the integrator's own (one, none for Verlet) and the one
+// Simulation::advance makes at the end of the step.
 int evaluationsPerStep(IntegratorType t)
 {
     return t == IntegratorType::verlet ? 1 : 2;
@@ -366,7 +367,10 @@ void printHeader(const Options& options, const CaseSetup& setup, const ParticleS
     fmt::print("Formulation : kernel {}, hdx {}, {} density{}, viscosity {} (alpha {}, beta {}), walls {}, "
                "XSPH {}, integrator {} ({} rate evaluations per step)\n",
                s.kernel, settings.hdx, s.densityEquation == DensityEquation::summation ? "summation" : "continuity",
-               s.densityFilter == DensityFilter::shepard ? fmt::format(" + Shepard every {}", s.filterEvery) : "",
+               s.densityFilter == DensityFilter::none
+                   ? std::string()
+                   : fmt::format(" + {} filter every {}", s.densityFilter == DensityFilter::shepard ? "Shepard" : "MLS",
+                                 s.filterEvery),
                viscosityName(s.viscosity), s.alpha, s.beta, wallName(s.walls), s.xsphEpsilon,
                integratorName(s.integrator), evaluationsPerStep(s.integrator));
     fmt::print("Physics     : rho0 {}, c0 {}, maxCo {}; fluid column area / N gives dx^2\n", setup.physics.rho0,
