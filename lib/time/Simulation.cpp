@@ -292,7 +292,15 @@ void Simulation<Dim>::write(std::ostream& log)
     const std::string name = timeName(time_, control_.timePrecision);
     TimeDirectoryContent content{vtpOf(particles_, true), vtpOf(particles_, false),
                                  stateOf(particles_, time_, deltaT_, step_)};
-    writer_->write(time_, name, content);
+    try {
+        writer_->write(time_, name, content);
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(fmt::format(
+            "{}\n    hint: the run stopped at time {:.9g}, after the last complete write; check that the case "
+            "folder is writable, has room, and holds no file named like a time ({}); then restart with "
+            "startFrom latestTime",
+            e.what(), time_, name));
+    }
     ++writes_;
     lastWrittenTime_ = time_;
     fmt::print(log, "    Writing time {}\n", name);
