@@ -88,6 +88,36 @@ def read_state(path):
     return data
 
 
+def edit(path, old, new):
+    """Replaces text in a file of a copied case (genParticles takes no -set)."""
+    with open(path) as f:
+        text = f.read()
+    assert old in text, f"{old!r} not in {path}"
+    with open(path, "w") as f:
+        f.write(text.replace(old, new))
+
+
+def check_contained_and_conserved(case, lower, upper, where, label=""):
+    """At every write time, every fluid particle lies in the box [lower, upper] (it passed no
+    wall) and the total fluid mass is the same to the last bit."""
+    mass0 = None
+    times = time_directories(case)
+    for name in times:
+        s = read_state(f"{case}/{name}/state.h5")
+        fluid = s["kind"] == 0
+        x = s["position"][fluid]
+        inside = np.all((x >= np.asarray(lower)) & (x <= np.asarray(upper)), axis=1)
+        if not inside.all():
+            raise AssertionError(f"{label}t = {name}: {np.sum(~inside)} fluid particles outside the {where}, "
+                                 f"e.g. {x[~inside][0]}")
+        mass = s["mass"][fluid].sum()
+        mass0 = mass if mass0 is None else mass0
+        if mass != mass0:
+            raise AssertionError(f"{label}t = {name}: fluid mass {mass!r} != {mass0!r}")
+    check(len(times) > 0, f"{label}every fluid particle inside the {where} at all {len(times)} write times")
+    check(True, f"{label}total fluid mass {mass0} kg/m unchanged to the last bit")
+
+
 def check(condition, message):
     if not condition:
         raise AssertionError(message)

@@ -2,15 +2,8 @@
 non-zero exit status, and nothing is written for a case that failed."""
 import os
 import re
-from mareaCase import check, prepare, run, time_directories
+from mareaCase import check, edit, prepare, run, time_directories
 
-
-def edit(path, old, new):
-    with open(path) as f:
-        text = f.read()
-    assert old in text, f"{old!r} not in {path}"
-    with open(path, "w") as f:
-        f.write(text.replace(old, new))
 
 
 def expect_error(app, case, pattern, *args):

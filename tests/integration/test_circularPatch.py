@@ -7,7 +7,7 @@ import os
 import sys
 
 import numpy as np
-from mareaCase import SOURCE_DIR, check, prepare, read_state, run, time_directories
+from mareaCase import SOURCE_DIR, check, edit, prepare, read_state, run, time_directories
 
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "circularPatch"))
 import plotCircularPatch as patch  # noqa: E402  (the tutorial's exact solution and measure)
@@ -22,13 +22,6 @@ FORMULATIONS = {
     "WCSPH": ["-set", "sphSchemes/viscosity/type=morris"],
 }
 
-
-def edit(path, old, new):
-    with open(path) as f:
-        text = f.read()
-    assert old in text, f"{old!r} not in {path}"
-    with open(path, "w") as f:
-        f.write(text.replace(old, new))
 
 
 for name, overrides in FORMULATIONS.items():

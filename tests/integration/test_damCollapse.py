@@ -6,8 +6,7 @@ import math
 import os
 import sys
 
-import numpy as np
-from mareaCase import SOURCE_DIR, check, prepare, read_state, run, time_directories
+from mareaCase import SOURCE_DIR, check, check_contained_and_conserved, edit, prepare, run
 
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "damCollapse"))
 import plotDamCollapse as collapse  # noqa: E402  (the tutorial's reference values and measures)
@@ -18,13 +17,6 @@ import plotDamCollapse as collapse  # noqa: E402  (the tutorial's reference valu
 # at dx = a/40: see the tutorials' README.
 TOLERANCE = {"H": (0.05, 0.05), "Z": (0.12, 0.05)}
 
-
-def edit(path, old, new):
-    with open(path) as f:
-        text = f.read()
-    assert old in text, f"{old!r} not in {path}"
-    with open(path, "w") as f:
-        f.write(text.replace(old, new))
 
 
 case = prepare("tutorials/damCollapse", "damCollapse")
@@ -41,18 +33,4 @@ for k, (time, hi, he, eh, zi, ze, ez) in enumerate(collapse.errors(t, z, h)):
     check(abs(ez) < TOLERANCE["Z"][k],
           f"Time {time}: Z/a = {zi:.3f}, experiment {ze}: {100 * ez:+.1f}% (tolerance {100 * TOLERANCE['Z'][k]:.0f}%)")
 
-mass0 = None
-times = time_directories(case)
-for name in times:
-    s = read_state(f"{case}/{name}/state.h5")
-    fluid = s["kind"] == 0
-    x = s["position"][fluid]
-    inside = (x[:, 0] > 0) & (x[:, 0] < 5) & (x[:, 1] > 0) & (x[:, 1] < 2)
-    if not inside.all():
-        raise AssertionError(f"t = {name}: {np.sum(~inside)} fluid particles outside the tank, e.g. {x[~inside][0]}")
-    mass = s["mass"][fluid].sum()
-    mass0 = mass if mass0 is None else mass0
-    if mass != mass0:
-        raise AssertionError(f"t = {name}: fluid mass {mass!r} != {mass0!r}")
-check(True, f"every fluid particle inside the tank at all {len(times)} write times")
-check(True, f"total fluid mass {mass0} kg/m unchanged to the last bit")
+check_contained_and_conserved(case, (0, 0), (5, 2), "tank")

@@ -8,21 +8,13 @@ conserved exactly."""
 import os
 import sys
 
-import numpy as np
-from mareaCase import SOURCE_DIR, check, prepare, read_state, run, time_directories
+from mareaCase import SOURCE_DIR, check, check_contained_and_conserved, edit, prepare, run
 
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "heatConductionWalls"))
 import plotHeatConductionWalls as reference  # noqa: E402  (the tutorial's series and measures)
 
 TOLERANCE = 0.02      # error / wall range (measured at dx = L/20: see the tutorials' README)
 
-
-def edit(path, old, new):
-    with open(path) as f:
-        text = f.read()
-    assert old in text, f"{old!r} not in {path}"
-    with open(path, "w") as f:
-        f.write(text.replace(old, new))
 
 
 case = prepare("tutorials/heatConductionWalls", "heatConductionWalls")
@@ -35,18 +27,4 @@ check(eaway < TOLERANCE, f"t = {t:g} s: largest error away from the corners {100
                          f"range (tolerance {100 * TOLERANCE:.0f}%; at the corners {100 * emax:.2f}%)")
 check(erms < TOLERANCE, f"t = {t:g} s: rms error {100 * erms:.2f}% of the wall range (tolerance {100 * TOLERANCE:.0f}%)")
 
-mass0 = None
-times = time_directories(case)
-for name in times:
-    s = read_state(f"{case}/{name}/state.h5")
-    fluid = s["kind"] == 0
-    x = s["position"][fluid]
-    inside = (x[:, 0] > 0) & (x[:, 0] < reference.L) & (x[:, 1] > 0) & (x[:, 1] < reference.L)
-    if not inside.all():
-        raise AssertionError(f"t = {name}: {np.sum(~inside)} fluid particles outside the cavity, e.g. {x[~inside][0]}")
-    mass = s["mass"][fluid].sum()
-    mass0 = mass if mass0 is None else mass0
-    if mass != mass0:
-        raise AssertionError(f"t = {name}: fluid mass {mass!r} != {mass0!r}")
-check(True, f"every fluid particle inside the cavity at all {len(times)} write times")
-check(True, f"total fluid mass {mass0} kg/m unchanged to the last bit")
+check_contained_and_conserved(case, (0, 0), (reference.L, reference.L), "cavity")

@@ -7,8 +7,7 @@ mass is conserved exactly."""
 import os
 import sys
 
-import numpy as np
-from mareaCase import SOURCE_DIR, check, prepare, read_state, run, time_directories
+from mareaCase import SOURCE_DIR, check, check_contained_and_conserved, edit, prepare, run
 
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "poiseuille"))
 import plotPoiseuille as reference  # noqa: E402  (the tutorial's series solution and profiles)
@@ -16,13 +15,6 @@ import plotPoiseuille as reference  # noqa: E402  (the tutorial's series solutio
 TOLERANCE = 0.02      # L2 error / peak velocity (measured at dx = L/20: see the tutorials' README)
 DENSITY = 0.01        # largest |rho/rho0 - 1|
 
-
-def edit(path, old, new):
-    with open(path) as f:
-        text = f.read()
-    assert old in text, f"{old!r} not in {path}"
-    with open(path, "w") as f:
-        f.write(text.replace(old, new))
 
 
 case = prepare("tutorials/poiseuille", "poiseuille")
@@ -35,18 +27,4 @@ for t, err, drho, y, u, ue in reference.errors(case):
                            f"(tolerance {100 * TOLERANCE:.0f}%), {len(y)} rows")
     check(drho < DENSITY, f"t = {t:g} s: max |rho/rho0 - 1| = {100 * drho:.3f}% (tolerance {100 * DENSITY:.0f}%)")
 
-mass0 = None
-times = time_directories(case)
-for name in times:
-    s = read_state(f"{case}/{name}/state.h5")
-    fluid = s["kind"] == 0
-    x = s["position"][fluid]
-    inside = (x[:, 0] >= 0) & (x[:, 0] < 5e-4) & (x[:, 1] > 0) & (x[:, 1] < reference.L)
-    if not inside.all():
-        raise AssertionError(f"t = {name}: {np.sum(~inside)} fluid particles outside the channel, e.g. {x[~inside][0]}")
-    mass = s["mass"][fluid].sum()
-    mass0 = mass if mass0 is None else mass0
-    if mass != mass0:
-        raise AssertionError(f"t = {name}: fluid mass {mass!r} != {mass0!r}")
-check(True, f"every fluid particle inside the channel at all {len(times)} write times")
-check(True, f"total fluid mass {mass0} kg/m unchanged to the last bit")
+check_contained_and_conserved(case, (0, 0), (5e-4, reference.L), "channel")

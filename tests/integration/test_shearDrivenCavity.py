@@ -9,7 +9,7 @@ import os
 import sys
 
 import numpy as np
-from mareaCase import SOURCE_DIR, check, prepare, read_state, run, time_directories
+from mareaCase import SOURCE_DIR, check, edit, prepare, read_state, run, time_directories
 
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "shearDrivenCavity"))
 import plotShearDrivenCavity as reference  # noqa: E402  (the tutorial's interpolation and centre)
@@ -19,13 +19,6 @@ END = 0.1                  # s
 CENTRE = (0.5, 0.76)       # x/L, y/L: the seed's figure 2b; the Stokes-flow cavity's centre
 CENTRE_TOLERANCE = 0.05    # L
 
-
-def edit(path, old, new):
-    with open(path) as f:
-        text = f.read()
-    assert old in text, f"{old!r} not in {path}"
-    with open(path, "w") as f:
-        f.write(text.replace(old, new))
 
 
 results = {}

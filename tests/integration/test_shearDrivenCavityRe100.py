@@ -9,7 +9,7 @@ import os
 import sys
 
 import numpy as np
-from mareaCase import SOURCE_DIR, check, prepare, read_state, run, time_directories
+from mareaCase import SOURCE_DIR, check, edit, prepare, read_state, run, time_directories
 
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "shearDrivenCavity"))
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "shearDrivenCavityRe100"))
@@ -22,13 +22,6 @@ END = 0.04                 # s
 U_TOLERANCE = 0.10         # L2 error of u/U on the vertical centreline
 CENTRE_TOLERANCE = 0.10    # L, distance of the vortex centre from Ghia's
 
-
-def edit(path, old, new):
-    with open(path) as f:
-        text = f.read()
-    assert old in text, f"{old!r} not in {path}"
-    with open(path, "w") as f:
-        f.write(text.replace(old, new))
 
 
 dx = L / N
