@@ -167,18 +167,14 @@ void append(GeneratedParticles& out, const RegionParticles& particles, std::int3
     }
 }
 
-// Along a periodic axis the domain's upper face is its lower face: a particle there (a wall
-// sampled to both ends of a periodic channel) is the image of one at the lower face.
-void dropPeriodicImages(GeneratedParticles& out, double dx)
+// Keeps the particles for which keep(i) holds, in order, and numbers the ids again.
+template <class Keep>
+void keepParticles(GeneratedParticles& out, Keep&& keep)
 {
     const auto dim = static_cast<std::size_t>(out.dimension);
     std::size_t kept = 0;
     for (std::size_t i = 0; i < out.size(); ++i) {
-        bool image = false;
-        for (std::size_t d = 0; d < dim; ++d)
-            image = image || (d < out.periodic.size() && out.periodic[d] &&
-                              out.position[i * dim + d] >= out.domainMax[d] - 1e-6 * dx);
-        if (image) continue;
+        if (!keep(i)) continue;
         for (std::size_t d = 0; d < dim; ++d) {
             out.position[kept * dim + d] = out.position[i * dim + d];
             out.normal[kept * dim + d] = out.normal[i * dim + d];
@@ -195,6 +191,19 @@ void dropPeriodicImages(GeneratedParticles& out, double dx)
     out.region.resize(kept);
     out.id.resize(kept);
     for (std::size_t i = 0; i < kept; ++i) out.id[i] = static_cast<std::int64_t>(i);
+}
+
+// Along a periodic axis the domain's upper face is its lower face: a particle there (a wall
+// sampled to both ends of a periodic channel) is the image of one at the lower face.
+void dropPeriodicImages(GeneratedParticles& out, double dx)
+{
+    const auto dim = static_cast<std::size_t>(out.dimension);
+    keepParticles(out, [&](std::size_t i) {
+        for (std::size_t d = 0; d < dim; ++d)
+            if (d < out.periodic.size() && out.periodic[d] && out.position[i * dim + d] >= out.domainMax[d] - 1e-6 * dx)
+                return false;
+        return true;
+    });
 }
 
 void setDomain(GeneratedParticles& out, const ParticleSettings& s)
@@ -220,56 +229,88 @@ void setDomain(GeneratedParticles& out, const ParticleSettings& s)
     }
 }
 
+// The wall particles hashed by cells of dx, to find the nearest one to a fluid particle.
+class WallProximity {
+public:
+    explicit WallProximity(const GeneratedParticles& out) : out_(out), dim_(static_cast<std::size_t>(out.dimension))
+    {
+        for (std::size_t i = 0; i < out.size(); ++i)
+            if (out.kind[i] == static_cast<std::uint8_t>(ParticleKind::wall)) walls_[key(i, 0, 0, 0)].push_back(i);
+    }
+
+    // The closest wall particle within `limit` of particle i, and its distance.
+    std::optional<std::pair<std::size_t, double>> within(std::size_t i, double limit) const
+    {
+        std::optional<std::pair<std::size_t, double>> best;
+        const std::int64_t zRange = dim_ == 3 ? 1 : 0;
+        for (std::int64_t a = -1; a <= 1; ++a)
+            for (std::int64_t b = -1; b <= 1; ++b)
+                for (std::int64_t c = -zRange; c <= zRange; ++c) {
+                    const auto found = walls_.find(key(i, a, b, c));
+                    if (found == walls_.end()) continue;
+                    for (const std::size_t j : found->second) {
+                        double r2 = 0.0;
+                        for (std::size_t d = 0; d < dim_; ++d) {
+                            const double e = out_.position[i * dim_ + d] - out_.position[j * dim_ + d];
+                            r2 += e * e;
+                        }
+                        if (r2 < limit * limit && (!best || r2 < best->second * best->second))
+                            best = std::make_pair(j, std::sqrt(r2));
+                    }
+                }
+        return best;
+    }
+
+private:
+    // Cell coordinates (plus an offset) packed into one key: 21 bits per axis.
+    std::int64_t key(std::size_t i, std::int64_t a, std::int64_t b, std::int64_t c) const
+    {
+        constexpr std::int64_t mask = (std::int64_t{1} << 21) - 1;
+        const auto cell = [&](std::size_t d) {
+            return d < dim_ ? static_cast<std::int64_t>(std::floor(out_.position[i * dim_ + d] / out_.dx)) : 0;
+        };
+        return (((cell(0) + a) & mask) << 42) | (((cell(1) + b) & mask) << 21) | ((cell(2) + c) & mask);
+    }
+
+    const GeneratedParticles& out_;
+    std::size_t dim_;
+    std::unordered_map<std::int64_t, std::vector<std::size_t>> walls_;
+};
+
+// A gmsh mesh of a fluid region has nodes on the region's outline, where a wall may stand:
+// those nodes are dropped (the wall particles take their place).
+void dropMeshNodesOnWalls(GeneratedParticles& out, const ParticleSettings& s)
+{
+    const WallProximity proximity(out);
+    std::vector<std::uint8_t> drop(out.size(), 0);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        if (out.kind[i] != static_cast<std::uint8_t>(ParticleKind::fluid)) continue;
+        if (s.regions[static_cast<std::size_t>(out.region[i])].placement != FluidPlacement::meshNodes) continue;
+        drop[i] = proximity.within(i, 0.25 * s.dx).has_value();
+    }
+    keepParticles(out, [&](std::size_t i) { return drop[i] == 0; });
+}
+
 // Fluid on top of a wall particle makes the repulsive force (0.02 c0^2 / y) and the kernel
 // gradient blow up at the first step. A correct fill keeps dx/2 to a flat wall; closer than
 // dx/4 is a fluid region that overlaps a wall region, which the user must move.
 void checkFluidClearOfWalls(const GeneratedParticles& out, const ParticleSettings& s)
 {
+    const WallProximity proximity(out);
     const auto dim = static_cast<std::size_t>(s.dimension);
-    const double cell = s.dx;
-    const double limit = 0.25 * s.dx;
-    const auto cellOf = [&](std::size_t i, std::size_t d) {
-        return static_cast<std::int64_t>(std::floor(out.position[i * dim + d] / cell));
-    };
-    // Cell coordinates packed into one key: 21 bits per axis is 2 million cells a side.
-    const auto key = [](std::int64_t a, std::int64_t b, std::int64_t c) {
-        constexpr std::int64_t mask = (std::int64_t{1} << 21) - 1;
-        return ((a & mask) << 42) | ((b & mask) << 21) | (c & mask);
-    };
-    std::unordered_map<std::int64_t, std::vector<std::size_t>> walls;
-    for (std::size_t i = 0; i < out.size(); ++i)
-        if (out.kind[i] == static_cast<std::uint8_t>(ParticleKind::wall))
-            walls[key(cellOf(i, 0), cellOf(i, 1), dim == 3 ? cellOf(i, 2) : 0)].push_back(i);
-    if (walls.empty()) return;
-    const std::int64_t zRange = dim == 3 ? 1 : 0;
     for (std::size_t i = 0; i < out.size(); ++i) {
         if (out.kind[i] != static_cast<std::uint8_t>(ParticleKind::fluid)) continue;
+        const auto near = proximity.within(i, 0.25 * s.dx);
+        if (!near) continue;
         const RegionSettings& fluid = s.regions[static_cast<std::size_t>(out.region[i])];
-        // Mesh nodes include the region's outline by construction (see FluidFill.hpp).
-        if (fluid.placement == FluidPlacement::meshNodes) continue;
-        const std::int64_t cx = cellOf(i, 0), cy = cellOf(i, 1), cz = dim == 3 ? cellOf(i, 2) : 0;
-        for (std::int64_t a = -1; a <= 1; ++a)
-            for (std::int64_t b = -1; b <= 1; ++b)
-                for (std::int64_t c = -zRange; c <= zRange; ++c) {
-                    const auto found = walls.find(key(cx + a, cy + b, cz + c));
-                    if (found == walls.end()) continue;
-                    for (const std::size_t j : found->second) {
-                        double r2 = 0.0;
-                        for (std::size_t d = 0; d < dim; ++d) {
-                            const double e = out.position[i * dim + d] - out.position[j * dim + d];
-                            r2 += e * e;
-                        }
-                        if (r2 >= limit * limit) continue;
-                        std::vector<double> at(out.position.begin() + static_cast<std::ptrdiff_t>(i * dim),
-                                               out.position.begin() + static_cast<std::ptrdiff_t>((i + 1) * dim));
-                        s.failRegion(fluid,
-                                     fmt::format("fluid region '{}' overlaps wall region '{}': the fluid particle at "
-                                                 "({}) is {:.3g} dx from a wall particle (a fill keeps dx/2)",
-                                                 fluid.name, s.regions[static_cast<std::size_t>(out.region[j])].name,
-                                                 fmt::join(at, " "), std::sqrt(r2) / s.dx),
-                                     "move the fluid region dx/2 away from the wall (or shrink it by dx/2 there)");
-                    }
-                }
+        std::vector<double> at(out.position.begin() + static_cast<std::ptrdiff_t>(i * dim),
+                               out.position.begin() + static_cast<std::ptrdiff_t>((i + 1) * dim));
+        s.failRegion(fluid,
+                     fmt::format("fluid region '{}' overlaps wall region '{}': the fluid particle at ({}) is {:.3g} dx "
+                                 "from a wall particle (a fill keeps dx/2)",
+                                 fluid.name, s.regions[static_cast<std::size_t>(out.region[near->first])].name,
+                                 fmt::join(at, " "), near->second / s.dx),
+                     "move the fluid region dx/2 away from the wall (or shrink it by dx/2 there)");
     }
 }
 
@@ -311,6 +352,7 @@ GeneratedParticles generateParticles(const ParticleSettings& s, double rho0)
     }
     setDomain(out, s);
     dropPeriodicImages(out, s.dx);
+    dropMeshNodesOnWalls(out, s);
     checkFluidClearOfWalls(out, s);
     return out;
 }

@@ -251,6 +251,17 @@ TEST(ParticleGenerator, GeoMeshNodesAndLayers)
     }
     EXPECT_EQ(countOf(p, 1), 2u * 4u * 80u); // the layer follows the first row's particles
     expectUnitNormalsToward(p, {2.0, 2.0});
+    // Mesh nodes on the wall curves are dropped: no fluid particle sits on a wall particle.
+    double closest = 1e300;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::size_t j = 0; j < p.size(); ++j)
+            if (p.kind[i] == 0 && p.kind[j] == 1) {
+                const double dx0 = component(p.position, p, i, 0) - component(p.position, p, j, 0);
+                const double dx1 = component(p.position, p, i, 1) - component(p.position, p, j, 1);
+                closest = std::min(closest, std::sqrt(dx0 * dx0 + dx1 * dx1));
+            }
+    EXPECT_GE(closest, 0.25 * 0.1);
+    EXPECT_GT(countOf(p, 0), 100u);
 }
 
 TEST(ParticleGenerator, GeoErrorsNameTheGroup)
