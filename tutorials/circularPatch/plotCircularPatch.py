@@ -28,6 +28,10 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
+from mareaPost import time_directories  # noqa: E402
+
 R = 1.0          # m, radius of the patch
 A0 = -10.0       # 1/s: u = -A x, v = A y; the seed's u0 = 10 x, v0 = -10 y
 END_TIME = 0.076  # s, the tutorial's end time (A0 t = 0.76 as PySPH's drop)
@@ -71,16 +75,6 @@ def semi_axes(points, dx, mass=None):
     return a, b, angle
 
 
-def time_directories(case):
-    names = []
-    for name in os.listdir(case):
-        try:
-            t = float(name)
-        except ValueError:
-            continue
-        if os.path.isfile(os.path.join(case, name, "fluid.vtp")):
-            names.append((t, name))
-    return sorted(names)
 
 
 def read_fluid(path):

@@ -16,6 +16,10 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
+from mareaPost import time_directories  # noqa: E402
+
 TIMES = [0.4, 0.8, 1.6, 3.2]   # s, the snapshots
 TANK = (4.0, 4.0)              # m, system/particleDict
 MAX_HEIGHT = 0.1               # m, as the surgeFront entry of system/controlDict
@@ -30,16 +34,6 @@ def case_dx(case):
     raise SystemExit(f"no dx in {case}/system/particleDict")
 
 
-def time_directories(case):
-    names = []
-    for name in os.listdir(case):
-        try:
-            t = float(name)
-        except ValueError:
-            continue
-        if os.path.isfile(os.path.join(case, name, "fluid.vtp")):
-            names.append((t, name))
-    return sorted(names)
 
 
 def read_vtp(path):

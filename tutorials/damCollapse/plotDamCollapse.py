@@ -27,6 +27,10 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
+from mareaPost import time_directories  # noqa: E402
+
 G = 9.81          # m/s^2
 A = 1.0           # m, width and height of the column (system/particleDict)
 MAX_HEIGHT = 0.1  # m, only fluid lower than this counts for the front
@@ -55,16 +59,6 @@ def read_points(path):
     return vtk_to_numpy(reader.GetOutput().GetPoints().GetData())
 
 
-def time_directories(case):
-    names = []
-    for name in os.listdir(case):
-        try:
-            t = float(name)
-        except ValueError:
-            continue
-        if os.path.isfile(os.path.join(case, name, "fluid.vtp")):
-            names.append((t, name))
-    return sorted(names)
 
 
 def front_and_height(points):

@@ -32,6 +32,10 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
+from mareaPost import time_directories  # noqa: E402
+
 L = 1e-3                          # m, the cavity's side (system/particleDict)
 RHO0, CV, K = 1000.0, 4181.3, 0.58  # constant/physicalProperties
 ALPHA = K / (RHO0 * CV)           # 1.387e-7 m^2/s
@@ -62,16 +66,6 @@ def exact(x, y, t, dx=0.0, terms=400):
     return TW + (T0 - TW) * 16 / math.pi**2 * s
 
 
-def time_directories(case):
-    names = []
-    for name in os.listdir(case):
-        try:
-            t = float(name)
-        except ValueError:
-            continue
-        if name != "0" and os.path.isfile(os.path.join(case, name, "state.h5")):
-            names.append((t, name))
-    return sorted(names)
 
 
 def fluid_temperature(path):

@@ -32,22 +32,15 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
+                                os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
+from mareaPost import time_directories  # noqa: E402
+
 L = 1e-3          # m, the cavity's side (system/particleDict)
 NPROFILE = 101    # points on each centreline, walls included
 NGRID = 101       # grid of the stream function, walls included
 
 
-def time_directories(case):
-    """[(t, name)] of the written times with a state.h5, sorted (0/ excluded)."""
-    names = []
-    for name in os.listdir(case):
-        try:
-            t = float(name)
-        except ValueError:
-            continue
-        if name != "0" and os.path.isfile(os.path.join(case, name, "state.h5")):
-            names.append((t, name))
-    return sorted(names)
 
 
 def read(path):
