@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+find_program(MAREA_LINT_PYTHON NAMES python3 REQUIRED)
 
 # One gtest executable per library module, mirroring lib/ (tests/unit/<module>/).
 function(marea_add_unit_test name)
@@ -9,10 +10,14 @@ function(marea_add_unit_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core io geometry particles neighbours sph time functionObjects)
+foreach(module core case formats geometry particles neighbours sph formulation time functionObjects)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/unit/${module}/CMakeLists.txt")
     add_subdirectory(unit/${module})
   endif()
 endforeach()
 add_subdirectory(integration)
 add_subdirectory(fuzz)
+
+# The module layout (no include circle, includes match the linked modules) and the code style.
+add_test(NAME moduleDependencies COMMAND ${MAREA_LINT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/lint/moduleDependencies.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(moduleDependencies PROPERTIES LABELS lint)

@@ -1,1 +1,3 @@
-target_sources(marea PRIVATE Expression.cpp)
+marea_module(core STATIC)
+target_sources(marea_core PRIVATE Expression.cpp InputError.cpp)
+target_link_libraries(marea_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE muparser::muparser)

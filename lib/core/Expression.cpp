@@ -1,6 +1,6 @@
 #include "core/Expression.hpp"
 
-#include "io/InputError.hpp"
+#include "core/InputError.hpp"
 
 #include <fmt/format.h>
 #include <muParser.h>

@@ -1,4 +1,5 @@
-target_sources(marea PRIVATE
+marea_module(functionObjects STATIC)
+target_sources(marea_functionObjects PRIVATE
   DatFile.cpp
   TabulatedFunctionObject.cpp
   FluidSelection.cpp
@@ -9,3 +10,4 @@ target_sources(marea PRIVATE
   FieldStatistics.cpp
   Probes.cpp
 )
+target_link_libraries(marea_functionObjects PUBLIC marea_case marea_particles marea_sph PRIVATE fmt::fmt)

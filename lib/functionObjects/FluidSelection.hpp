@@ -1,7 +1,7 @@
 #pragma once
 // Which fluid particles a function object looks at: all of them, or one fluid region named
 // by the optional key `region` (a case may hold several bodies of fluid).
-#include "io/Dictionary.hpp"
+#include "case/Dictionary.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <cstdint>

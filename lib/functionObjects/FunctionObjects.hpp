@@ -4,7 +4,7 @@
 //   postProcessing/<name>/<startTimeName>/<name>.dat
 // A restart from a later time writes a new folder beside the first, as OpenFOAM does.
 #include "functionObjects/FunctionObject.hpp"
-#include "io/ControlDict.hpp"
+#include "case/ControlDict.hpp"
 
 #include <filesystem>
 #include <memory>

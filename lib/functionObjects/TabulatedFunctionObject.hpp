@@ -5,7 +5,7 @@
 // names its settings and columns in its constructor and computes its numbers in sample().
 #include "functionObjects/DatFile.hpp"
 #include "functionObjects/FunctionObject.hpp"
-#include "io/ControlDict.hpp"
+#include "case/ControlDict.hpp"
 
 #include <string>
 #include <vector>

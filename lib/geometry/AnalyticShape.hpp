@@ -2,7 +2,7 @@
 // Exact inside tests for the built-in shapes. They are the fast path of the lattice fill:
 // a million gmsh isInside calls take tens of seconds, these take milliseconds.
 #include "geometry/Point.hpp"
-#include "io/ParticleDict.hpp"
+#include "case/ParticleDict.hpp"
 
 #include <array>
 #include <vector>

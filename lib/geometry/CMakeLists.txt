@@ -1,4 +1,5 @@
-target_sources(marea PRIVATE
+marea_module(geometry STATIC)
+target_sources(marea_geometry PRIVATE
   GmshSession.cpp
   GmshModel.cpp
   GmshInside.cpp
@@ -10,3 +11,4 @@ target_sources(marea PRIVATE
   WallParticles.cpp
   ParticleGenerator.cpp
 )
+target_link_libraries(marea_geometry PUBLIC marea_case marea_formats PRIVATE gmsh::gmsh fmt::fmt)

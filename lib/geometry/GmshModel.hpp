@@ -1,7 +1,7 @@
 #pragma once
 // The gmsh entities a region stands for: a built-in shape made with the OpenCASCADE kernel,
 // or the entities of a physical group of the case's geometry file.
-#include "io/ParticleDict.hpp"
+#include "case/ParticleDict.hpp"
 
 #include <vector>
 

@@ -2,8 +2,8 @@
 // genParticles' work: the particles of every region of system/particleDict, in the layout
 // of constant/particles.h5. Fluid particles come first (in region order), walls after;
 // ids are 0..N-1 in that order.
-#include "io/ParticleDict.hpp"
-#include "io/ParticleFile.hpp"
+#include "case/ParticleDict.hpp"
+#include "formats/ParticleFile.hpp"
 
 #include <filesystem>
 #include <vector>

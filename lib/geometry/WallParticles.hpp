@@ -2,7 +2,7 @@
 // Wall particles (seed section 4): rows at spacing dp = dx/2 along the walls, each with a
 // unit normal into the fluid, plus `layers` rows behind the wall at k dx (k = 1..layers).
 #include "geometry/Point.hpp"
-#include "io/ParticleDict.hpp"
+#include "case/ParticleDict.hpp"
 
 #include <functional>
 #include <vector>

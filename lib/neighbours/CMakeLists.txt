@@ -1,1 +1,2 @@
-target_sources(marea PRIVATE)
+marea_module(neighbours INTERFACE)
+target_link_libraries(marea_neighbours INTERFACE marea_core)

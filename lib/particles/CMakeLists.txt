@@ -1,1 +1,3 @@
-target_sources(marea PRIVATE InitialConditions.cpp ParticleSetIO.cpp)
+marea_module(particles STATIC)
+target_sources(marea_particles PRIVATE ParticleSetIO.cpp)
+target_link_libraries(marea_particles PUBLIC marea_core marea_formats marea_neighbours)

@@ -1,6 +1,7 @@
 #pragma once
 // The particle store: structure of arrays, fluid particles first [0, fluidCount), wall
 // particles after them. Ids are stable labels for output; array order may change.
+#include "core/ParticleKind.hpp"
 #include "core/Vector.hpp"
 
 #include <cstdint>
@@ -8,13 +9,6 @@
 #include <vector>
 
 namespace marea {
-
-enum class ParticleKind : std::uint8_t { fluid = 0, wall = 1 };
-
-struct Region {
-    std::string name;
-    ParticleKind kind = ParticleKind::fluid;
-};
 
 template <int Dim>
 struct ParticleSet {

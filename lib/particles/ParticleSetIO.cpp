@@ -1,6 +1,6 @@
 #include "particles/ParticleSetIO.hpp"
 
-#include "io/InputError.hpp"
+#include "core/InputError.hpp"
 
 #include <algorithm>
 #include <cmath>

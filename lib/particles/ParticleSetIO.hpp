@@ -1,9 +1,9 @@
 #pragma once
 // Conversions between the solver's particle store and the file formats: the particle
 // "mesh" (constant/particles.h5), the restart state (<time>/state.h5) and the VTK output.
-#include "io/ParticleFile.hpp"
-#include "io/StateFile.hpp"
-#include "io/VtpWriter.hpp"
+#include "formats/ParticleFile.hpp"
+#include "formats/StateFile.hpp"
+#include "formats/VtpWriter.hpp"
 #include "particles/ParticleSet.hpp"
 
 namespace marea {

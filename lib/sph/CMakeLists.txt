@@ -1,1 +1,2 @@
-target_sources(marea PRIVATE)
+marea_module(sph INTERFACE)
+target_link_libraries(marea_sph INTERFACE marea_core marea_particles marea_neighbours)

@@ -1,8 +1,6 @@
 #pragma once
 // Equations of state. Pressure is what the momentum equation uses; gaugeToDensity inverts
 // the EOS for a pressure given relative to the rest state (0/p, the hydrostatic start).
-#include "io/PhysicalProperties.hpp"
-
 #include <cmath>
 #include <variant>
 
@@ -37,11 +35,5 @@ struct LinearEquation {
 };
 
 using AnyEquationOfState = std::variant<TaitEquation, LinearEquation>;
-
-inline AnyEquationOfState makeEquationOfState(const PhysicalProperties& p)
-{
-    if (p.eos == EquationOfStateType::linear) return LinearEquation{p.rho0, p.c0, p.backgroundPressure};
-    return TaitEquation{p.rho0, p.c0, p.gamma, p.backgroundPressure};
-}
 
 } // namespace marea

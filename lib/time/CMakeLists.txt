@@ -1,1 +1,4 @@
-target_sources(marea PRIVATE Simulation.cpp RunHeader.cpp StopSignals.cpp ControlDictWatcher.cpp)
+marea_module(time STATIC)
+target_sources(marea_time PRIVATE Simulation.cpp RunHeader.cpp StopSignals.cpp ControlDictWatcher.cpp)
+target_link_libraries(marea_time PUBLIC marea_formulation marea_functionObjects marea_formats
+  marea_particles marea_neighbours marea_sph marea_case fmt::fmt)

@@ -3,7 +3,7 @@
 // user can move endTime, change the writing or stop the run (stopAt writeNow / noWriteNow)
 // without restarting. Checked at most once a second; a dictionary with an error is
 // reported and ignored, and the run goes on with the settings it had.
-#include "io/ControlDict.hpp"
+#include "case/ControlDict.hpp"
 
 #include <filesystem>
 #include <iosfwd>

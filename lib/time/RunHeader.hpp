@@ -1,7 +1,7 @@
 #pragma once
 // The header of a solver log: the case, the particles and every choice of the formulation,
 // in words and with the references, so that a log says how its results were made.
-#include "io/CaseSetup.hpp"
+#include "case/CaseSetup.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <ostream>

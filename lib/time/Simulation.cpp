@@ -1,7 +1,7 @@
 #include "time/Simulation.hpp"
 
 #include "functionObjects/FunctionObjects.hpp"
-#include "io/TimeName.hpp"
+#include "formats/TimeName.hpp"
 #include "particles/ParticleSetIO.hpp"
 #include "sph/FluidRates.hpp"
 #include "sph/GeneralisedWall.hpp"

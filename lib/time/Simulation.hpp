@@ -2,12 +2,12 @@
 // The WCSPH run of one case: the time loop, the formulation chosen once at start, the
 // writing of time directories. Applications only build it and call run().
 #include "functionObjects/FunctionObject.hpp"
-#include "io/CaseSetup.hpp"
-#include "io/TimeDirectoryWriter.hpp"
+#include "case/CaseSetup.hpp"
+#include "formats/TimeDirectoryWriter.hpp"
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 #include "particles/Reordering.hpp"
-#include "sph/EquationOfState.hpp"
+#include "formulation/EquationOfStateChoice.hpp"
 #include "sph/KernelRegistry.hpp"
 #include "sph/PairModel.hpp"
 #include "time/PredictorCorrector.hpp"

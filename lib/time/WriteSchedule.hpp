@@ -1,7 +1,7 @@
 #pragma once
 // When to write a time directory, for OpenFOAM's writeControl choices. With
 // adjustableRunTime the step is shortened so the run lands exactly on each write time.
-#include "io/ControlDict.hpp"
+#include "case/ControlDict.hpp"
 
 #include <cmath>
 

@@ -4,13 +4,13 @@
 //
 // Built with libFuzzer under clang (-fsanitize=fuzzer,address,undefined), and with gcc as a
 // plain program around FuzzDriver.cpp that replays the corpus and seeded mutations of it.
-#include "io/ControlDict.hpp"
-#include "io/Dictionary.hpp"
-#include "io/InitialFields.hpp"
-#include "io/InputError.hpp"
-#include "io/ParticleDict.hpp"
-#include "io/PhysicalProperties.hpp"
-#include "io/SphSchemes.hpp"
+#include "case/ControlDict.hpp"
+#include "case/Dictionary.hpp"
+#include "case/InitialFields.hpp"
+#include "core/InputError.hpp"
+#include "case/ParticleDict.hpp"
+#include "case/PhysicalProperties.hpp"
+#include "case/SphSchemes.hpp"
 
 #include <cstddef>
 #include <cstdint>

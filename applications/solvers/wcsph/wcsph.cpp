@@ -1,13 +1,13 @@
 // wcsph: the weakly compressible SPH solver. Reads the case, starts from the particles of
 // genParticles and the initial fields of 0/ (or from a written time), runs to endTime.
 // Exit status: 0 done, 1 bad input, 2 the run failed (unstable, particle lost), 3 I/O error.
-#include "io/CaseSetup.hpp"
-#include "io/CommandLine.hpp"
-#include "io/InputError.hpp"
-#include "io/ParticleFile.hpp"
-#include "io/StateFile.hpp"
-#include "io/TimeName.hpp"
-#include "particles/InitialConditions.hpp"
+#include "case/CaseSetup.hpp"
+#include "case/CommandLine.hpp"
+#include "core/InputError.hpp"
+#include "formats/ParticleFile.hpp"
+#include "formats/StateFile.hpp"
+#include "formats/TimeName.hpp"
+#include "formulation/InitialConditions.hpp"
 #include "particles/ParticleSetIO.hpp"
 #include "time/RunError.hpp"
 #include "time/Simulation.hpp"

@@ -7,11 +7,11 @@
 //             [-threads-scan 1,2] [-integrator predictorCorrector|symplectic|verlet]
 //             [-output] [-case DIR]
 #include "geometry/ParticleGenerator.hpp"
-#include "io/CaseSetup.hpp"
-#include "io/CommandLine.hpp"
-#include "io/ParticleDict.hpp"
+#include "case/CaseSetup.hpp"
+#include "case/CommandLine.hpp"
+#include "case/ParticleDict.hpp"
 #include "neighbours/CellList.hpp"
-#include "particles/InitialConditions.hpp"
+#include "formulation/InitialConditions.hpp"
 #include "particles/ParticleSetIO.hpp"
 #include "sph/KernelRegistry.hpp"
 #include "time/Simulation.hpp"

@@ -3,9 +3,9 @@
 // write. Prints the median of the repeats in seconds.
 //
 //   benchmarkOutput [-n particles] [-r repeats] [-l levels, e.g. 1,6,9] [-d scratch dir]
-#include "io/StateFile.hpp"
-#include "io/TimeDirectoryWriter.hpp"
-#include "io/VtpWriter.hpp"
+#include "formats/StateFile.hpp"
+#include "formats/TimeDirectoryWriter.hpp"
+#include "formats/VtpWriter.hpp"
 
 #include <algorithm>
 #include <chrono>

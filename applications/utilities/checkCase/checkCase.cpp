@@ -4,13 +4,13 @@
 // a rough run time. Exit status: 0 the case is good, 1 bad input (the message says what).
 #include "functionObjects/FunctionObjects.hpp"
 #include "geometry/ParticleGenerator.hpp"
-#include "io/CaseSetup.hpp"
-#include "io/CommandLine.hpp"
-#include "io/InputError.hpp"
-#include "io/ParticleDict.hpp"
-#include "io/ParticleFile.hpp"
-#include "io/StateFile.hpp"
-#include "io/TimeName.hpp"
+#include "case/CaseSetup.hpp"
+#include "case/CommandLine.hpp"
+#include "core/InputError.hpp"
+#include "case/ParticleDict.hpp"
+#include "formats/ParticleFile.hpp"
+#include "formats/StateFile.hpp"
+#include "formats/TimeName.hpp"
 #include "time/TimeStepControl.hpp"
 
 #include <CLI/CLI.hpp>

@@ -2,9 +2,9 @@
 // generated particles, 0/, Allrun, Allclean and its *.py scripts), runnable as it is; with
 // -latestTime also the newest time directory, so the clone restarts where SOURCE stopped.
 // Exit status: 0 cloned, 1 bad input or a copy that failed (nothing is left behind then).
-#include "io/CommandLine.hpp"
-#include "io/PvdCollection.hpp"
-#include "io/TimeName.hpp"
+#include "case/CommandLine.hpp"
+#include "formats/PvdCollection.hpp"
+#include "formats/TimeName.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>

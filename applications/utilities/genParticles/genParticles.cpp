@@ -2,11 +2,11 @@
 // fluid and wall particles and writes constant/particles.h5, the solver's starting point.
 // Exit status: 0 written, 1 bad input (nothing is written then).
 #include "geometry/ParticleGenerator.hpp"
-#include "io/CommandLine.hpp"
-#include "io/InputError.hpp"
-#include "io/ParticleDict.hpp"
-#include "io/ParticleFile.hpp"
-#include "io/ParticlePreview.hpp"
+#include "case/CommandLine.hpp"
+#include "core/InputError.hpp"
+#include "case/ParticleDict.hpp"
+#include "formats/ParticleFile.hpp"
+#include "formats/ParticlePreview.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>

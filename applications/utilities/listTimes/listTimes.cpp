@@ -1,9 +1,9 @@
 // listTimes: the time directories of a case, one per line, sorted by time (foamListTimes).
 // With -rm it removes them, and rewrites <case>.pvd so that ParaView is not pointed at
 // directories that are gone. Exit status: 0 done, 1 bad input or a directory not removed.
-#include "io/CommandLine.hpp"
-#include "io/PvdCollection.hpp"
-#include "io/TimeName.hpp"
+#include "case/CommandLine.hpp"
+#include "formats/PvdCollection.hpp"
+#include "formats/TimeName.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>

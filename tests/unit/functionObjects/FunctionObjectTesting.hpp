@@ -2,8 +2,8 @@
 // What the function-object tests share: controlDict entries read the way the solver reads
 // them, a temporary case folder, and the rows of a .dat file.
 #include "functionObjects/FunctionObjects.hpp"
-#include "io/ControlDict.hpp"
-#include "io/InputError.hpp"
+#include "case/ControlDict.hpp"
+#include "core/InputError.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <gtest/gtest.h>

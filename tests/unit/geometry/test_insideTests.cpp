@@ -6,7 +6,7 @@
 #include "geometry/GmshModel.hpp"
 #include "geometry/GmshSession.hpp"
 #include "geometry/SurfaceOutline.hpp"
-#include "io/ParticleDict.hpp"
+#include "case/ParticleDict.hpp"
 
 #include <gtest/gtest.h>
 

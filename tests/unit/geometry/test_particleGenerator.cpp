@@ -1,6 +1,6 @@
 #include "geometry/ParticleGenerator.hpp"
-#include "io/InputError.hpp"
-#include "io/ParticleDict.hpp"
+#include "core/InputError.hpp"
+#include "case/ParticleDict.hpp"
 
 #include <gtest/gtest.h>
 

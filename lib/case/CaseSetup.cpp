@@ -1,0 +1,74 @@
+#include "case/CaseSetup.hpp"
+
+#include "core/InputError.hpp"
+
+#include <array>
+
+namespace marea {
+
+namespace {
+const std::array<std::string, 8> caseFiles{"system/controlDict", "system/sphSchemes", "system/particleDict",
+                                           "constant/physicalProperties", "constant/g",
+                                           "0/U", "0/p", "0/T"};
+
+std::vector<Override> overridesFor(const OverrideMap& m, const std::string& file)
+{
+    const auto it = m.find(file);
+    return it == m.end() ? std::vector<Override>{} : it->second;
+}
+} // namespace
+
+void addOverride(OverrideMap& overrides, const std::string& assignment)
+{
+    const auto equals = assignment.find('=');
+    const auto slash = assignment.rfind('/', equals);
+    if (equals == std::string::npos || slash == std::string::npos || equals == 0)
+        throw InputError("command line", 0, "-set " + assignment, "expected file/key=value",
+                         "for example: -set controlDict/endTime=0.1 or -set sphSchemes/kernel/type=wendlandC2");
+    const std::string target = assignment.substr(0, equals);
+    const std::string value = assignment.substr(equals + 1);
+    for (const auto& file : caseFiles) {
+        const std::string shortName = file.substr(file.find('/') + 1);
+        for (const std::string& prefix : {file + "/", shortName + "/"}) {
+            if (target.rfind(prefix, 0) == 0 && target.size() > prefix.size()) {
+                overrides[file].push_back({target.substr(prefix.size()), value});
+                return;
+            }
+        }
+    }
+    throw InputError("command line", 0, "-set " + assignment, "'" + target + "' names no case dictionary",
+                     "start with one of: controlDict, sphSchemes, particleDict, physicalProperties, g, 0/U, 0/p, 0/T");
+}
+
+CaseSetup readCase(const std::filesystem::path& caseDir, int dimension, const OverrideMap& overrides)
+{
+    CaseSetup c;
+    c.caseDir = caseDir;
+    c.overrides = overrides;
+    c.caseName = std::filesystem::weakly_canonical(std::filesystem::absolute(caseDir)).filename().string();
+    c.control = readControlDict(caseDir, overridesFor(overrides, "system/controlDict"));
+    c.schemes = readSphSchemes(caseDir, overridesFor(overrides, "system/sphSchemes"));
+    c.physics = readPhysicalProperties(caseDir, overridesFor(overrides, "constant/physicalProperties"));
+    c.gravity = readGravity(caseDir, dimension, overridesFor(overrides, "constant/g"));
+    c.U = readInitialField(caseDir, "U", dimension, false, overridesFor(overrides, "0/U"));
+    c.p = readInitialField(caseDir, "p", 1, true, overridesFor(overrides, "0/p"));
+    c.T = readInitialField(caseDir, "T", 1, false, overridesFor(overrides, "0/T"));
+    if (c.schemes.viscosity == ViscosityModel::morris || c.schemes.viscosity == ViscosityModel::morrisArtificial) {
+        if (c.physics.nu <= 0.0)
+            throw InputError("constant/physicalProperties", 0, "nu",
+                             "the Morris viscosity in system/sphSchemes needs a viscosity nu > 0 (or mu)",
+                             "add nu: 1e-6 (water), or choose viscosity type artificial or none");
+    }
+    if (c.schemes.energy == EnergyModel::conduction) {
+        if (!c.physics.Cv || !c.physics.k)
+            throw InputError("constant/physicalProperties", 0, !c.physics.Cv ? "Cv" : "k",
+                             "heat conduction (energy: { type: conduction } in system/sphSchemes) needs Cv and k",
+                             "add Cv: 4181.3 and k: 0.58 (water), or set energy type none");
+        if (!c.T)
+            throw InputError("0/T", 0, "", "heat conduction needs an initial temperature field 0/T",
+                             "write 0/T with internalField: uniform 20, and the wall temperatures under regions");
+    }
+    return c;
+}
+
+} // namespace marea

@@ -1,0 +1,37 @@
+#pragma once
+// Everything a solver reads from a case before its first step, validated at once: a case
+// with any bad dictionary stops here, before anything is written.
+#include "case/ControlDict.hpp"
+#include "case/InitialFields.hpp"
+#include "case/PhysicalProperties.hpp"
+#include "case/SphSchemes.hpp"
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace marea {
+
+// -set overrides by file: "system/controlDict" -> [endTime=0.1, ...].
+using OverrideMap = std::map<std::string, std::vector<Override>>;
+
+// Parses "controlDict/endTime=0.1" (the file may be given as system/controlDict, controlDict,
+// constant/g, 0/U ...) into the map; throws InputError naming the option when malformed.
+void addOverride(OverrideMap& overrides, const std::string& assignment);
+
+struct CaseSetup {
+    std::filesystem::path caseDir;
+    std::string caseName;
+    ControlSettings control;
+    SchemeSettings schemes;
+    PhysicalProperties physics;
+    std::vector<double> gravity;
+    std::optional<FieldSpec> U, p, T;
+    OverrideMap overrides; // the -set entries, applied again when a dictionary is reread
+};
+
+CaseSetup readCase(const std::filesystem::path& caseDir, int dimension, const OverrideMap& overrides);
+
+} // namespace marea

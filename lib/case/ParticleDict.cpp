@@ -1,0 +1,286 @@
+#include "case/ParticleDict.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace marea {
+
+const std::vector<std::string>& boxSideNames()
+{
+    static const std::vector<std::string> names{"left", "right", "bottom", "top", "back", "front"};
+    return names;
+}
+
+void ParticleSettings::failRegion(const RegionSettings& region, const std::string& problem,
+                                  const std::string& hint) const
+{
+    throw InputError(file, region.line, "regions." + region.name, problem, hint);
+}
+
+namespace {
+
+std::vector<double> readPoint(const Dictionary& dict, const std::string& key, int dimension)
+{
+    std::vector<double> v = dict.getNumbers(key);
+    if (static_cast<int>(v.size()) != dimension)
+        dict.fail(key, fmt::format("expected {} components (dimension is {}), got {}", dimension,
+                                   dimension, v.size()),
+                  dimension == 2 ? "write it as (x y)" : "write it as (x y z)");
+    return v;
+}
+
+void requireOrdered(const Dictionary& dict, const std::vector<double>& min,
+                    const std::vector<double>& max, const std::string& maxKey)
+{
+    for (std::size_t d = 0; d < min.size(); ++d)
+        if (!(min[d] < max[d]))
+            dict.fail(maxKey,
+                      fmt::format("max must exceed min in every component: component {} has "
+                                  "min {} >= max {}",
+                                  d, min[d], max[d]),
+                      "swap the two corners, or give the box a non-zero size");
+}
+
+std::vector<std::array<double, 2>> readPolygon(const Dictionary& dict)
+{
+    const std::string hint = "write the corners as points: [(0 0), (1 0), (0.5 1)]";
+    std::vector<std::string> items;
+    try {
+        items = dict.getStringList("points");
+    } catch (const InputError&) {
+        dict.fail("points", "expected a list of 2-D points", hint);
+    }
+    // Either each item is one point "(x y)", or the list was written flat "((0 0) (1 0))".
+    std::vector<double> flat;
+    for (const auto& item : items) {
+        const auto numbers = parseNumberList(item);
+        if (!numbers) dict.fail("points", "'" + item + "' is not a point", hint);
+        flat.insert(flat.end(), numbers->begin(), numbers->end());
+        if (numbers->size() != 1 && numbers->size() != 2)
+            dict.fail("points", "'" + item + "' is not a 2-D point", hint);
+    }
+    if (flat.size() % 2 != 0) dict.fail("points", "odd number of coordinates", hint);
+    std::vector<std::array<double, 2>> points;
+    for (std::size_t i = 0; i + 1 < flat.size(); i += 2) points.push_back({flat[i], flat[i + 1]});
+    if (points.size() < 3)
+        dict.fail("points", fmt::format("a polygon needs at least 3 corners, got {}", points.size()),
+                  hint);
+    double twiceArea = 0.0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto& a = points[i];
+        const auto& b = points[(i + 1) % points.size()];
+        twiceArea += a[0] * b[1] - b[0] * a[1];
+    }
+    if (std::fabs(twiceArea) <= 0.0)
+        dict.fail("points", "the polygon has no area: its corners lie on one line", hint);
+    return points;
+}
+
+std::array<bool, 6> readSides(const Dictionary& dict, int dimension)
+{
+    const std::vector<std::string>& all = boxSideNames();
+    const std::vector<std::string> valid(all.begin(), all.begin() + 2 * dimension);
+    std::array<bool, 6> sides{};
+    if (!dict.has("sides")) {
+        for (std::size_t s = 0; s < valid.size(); ++s) sides[s] = true;
+        return sides;
+    }
+    const std::vector<std::string> words = dict.getStringList("sides");
+    if (words.empty())
+        dict.fail("sides", "no side listed",
+                  "list the sides that carry wall particles, for example [left, right, bottom]");
+    for (const auto& word : words) {
+        const auto it = std::find(valid.begin(), valid.end(), word);
+        if (it == valid.end())
+            dict.fail("sides",
+                      fmt::format("'{}' is not a side of a {}-D box; valid sides: {}", word,
+                                  dimension, fmt::join(valid, ", ")),
+                      fmt::format("did you mean '{}'?", nearestWord(word, valid)));
+        const auto index = static_cast<std::size_t>(it - valid.begin());
+        if (sides[index]) dict.fail("sides", "'" + word + "' is listed twice");
+        sides[index] = true;
+    }
+    return sides;
+}
+
+RegionSettings readRegion(const Dictionary& regions, const std::string& name,
+                          const ParticleSettings& settings)
+{
+    if (!regions.isDict(name))
+        regions.fail(name, "expected a region dictionary",
+                     "write it as '" + name + ": { type: fluid, shape: box, min: (0 0), max: (1 1) }'");
+    const Dictionary dict = regions.subDict(name);
+    const int dim = settings.dimension;
+    RegionSettings region;
+    region.name = name;
+    region.line = regions.lineOf(name);
+
+    const std::string type = dict.getChoice("type", {"fluid", "wall"});
+    region.kind = type == "fluid" ? ParticleKind::fluid : ParticleKind::wall;
+    const bool fluid = region.kind == ParticleKind::fluid;
+
+    if (dict.has("shape") == dict.has("group"))
+        dict.fail("", "give either 'shape' (a built-in shape) or 'group' (a physical group of "
+                      "the geometry file), not both and not neither",
+                  "for example 'shape: box, min: (0 0), max: (1 1)' or 'group: water'");
+
+    std::vector<std::string> valid{"type", "shape", "group"};
+    if (dict.has("group")) {
+        region.shape = RegionShape::group;
+        region.group = dict.getString("group");
+        if (!settings.geometry)
+            dict.fail("group", "'group' names a physical group of the geometry file, but "
+                               "particleDict gives no 'geometry'",
+                      "add 'geometry: geometry.geo' (a gmsh file in system/) or use a built-in "
+                      "'shape'");
+    } else {
+        const std::vector<std::string> shapes = dim == 2
+                                                    ? std::vector<std::string>{"box", "circle", "polygon"}
+                                                    : std::vector<std::string>{"box", "sphere"};
+        const std::string shape = dict.getString("shape");
+        if (dim == 2 && shape == "sphere")
+            dict.fail("shape", "'sphere' is a 3-D shape and dimension is 2", "use 'shape: circle'");
+        if (dim == 3 && (shape == "circle" || shape == "polygon"))
+            dict.fail("shape", "'" + shape + "' is a 2-D shape and dimension is 3",
+                      "use 'shape: sphere' or 'shape: box', or a volume of a .geo file");
+        dict.getChoice("shape", shapes);
+        if (shape == "box") {
+            region.shape = RegionShape::box;
+            region.min = readPoint(dict, "min", dim);
+            region.max = readPoint(dict, "max", dim);
+            requireOrdered(dict, region.min, region.max, "max");
+            valid.insert(valid.end(), {"min", "max"});
+        } else if (shape == "polygon") {
+            region.shape = RegionShape::polygon;
+            region.points = readPolygon(dict);
+            valid.push_back("points");
+        } else {
+            region.shape = shape == "circle" ? RegionShape::circle : RegionShape::sphere;
+            region.centre = readPoint(dict, "centre", dim);
+            region.radius = dict.getNumber("radius", Range::positive());
+            valid.insert(valid.end(), {"centre", "radius"});
+        }
+    }
+
+    if (fluid) {
+        valid.insert(valid.end(), {"placement", "rho"});
+        const std::string placement = dict.getChoice("placement", {"lattice", "meshNodes"}, "lattice");
+        region.placement = placement == "lattice" ? FluidPlacement::lattice : FluidPlacement::meshNodes;
+        if (dict.has("rho")) region.rho = dict.getNumber("rho", Range::positive());
+        if (dim == 3 && region.shape == RegionShape::group && region.placement == FluidPlacement::lattice)
+            dict.fail("placement",
+                      "a lattice cannot be clipped to a volume of a .geo file: gmsh 4.8 has no "
+                      "inside test for volumes",
+                      "use 'placement: meshNodes', or a built-in 'shape: box' or 'shape: sphere'");
+    } else {
+        valid.insert(valid.end(), {"layers", "placement"});
+        const std::string placement = dict.getChoice("placement", {"surface", "lattice"}, "surface");
+        region.wallPlacement = placement == "surface" ? WallPlacement::surface : WallPlacement::lattice;
+        const bool lattice = region.wallPlacement == WallPlacement::lattice;
+        region.layers = dict.getInteger("layers", lattice ? 3 : 0, lattice ? Range{1.0, 1e6} : Range::nonNegative());
+        if (region.shape == RegionShape::box) {
+            valid.push_back("sides");
+            region.sides = readSides(dict, dim);
+        }
+        if (dim == 3 && region.shape != RegionShape::box)
+            dict.fail(region.shape == RegionShape::group ? "group" : "shape",
+                      "3-D walls are made on boxes only for now",
+                      "use 'shape: box' with 'sides' for the walls of a 3-D tank");
+    }
+    dict.allowOnly(valid);
+    return region;
+}
+
+} // namespace
+
+ParticleSettings parseParticleDict(const Dictionary& dict, const std::filesystem::path& caseDir)
+{
+    dict.allowOnly({"dimension", "dx", "hdx", "geometry", "domain", "periodic", "regions"});
+    ParticleSettings settings;
+    settings.file = dict.file();
+    settings.dimension = dict.getInteger("dimension", 2, Range::between(2, 3));
+    settings.dx = dict.getNumber("dx", Range::positive());
+    settings.hdx = dict.getNumber("hdx", 1.333, Range::positive());
+
+    if (dict.has("geometry")) {
+        settings.geometryName = dict.getString("geometry");
+        const std::filesystem::path path = caseDir / "system" / settings.geometryName;
+        if (!std::filesystem::is_regular_file(path))
+            dict.fail("geometry", "cannot find the geometry file system/" + settings.geometryName,
+                      "put the gmsh .geo file in the case's system/ folder, or remove 'geometry' "
+                      "and describe the regions with built-in shapes");
+        settings.geometry = path;
+    }
+
+    if (dict.has("domain")) {
+        const Dictionary domain = dict.subDict("domain");
+        domain.allowOnly({"min", "max"});
+        ParticleDomain bounds{readPoint(domain, "min", settings.dimension),
+                            readPoint(domain, "max", settings.dimension)};
+        requireOrdered(domain, bounds.min, bounds.max, "max");
+        settings.domain = bounds;
+    }
+
+    // Periodic axes repeat the domain along them (Poiseuille and Couette flows): the
+    // period is the domain's extent, so the domain must be given and hold whole lattice steps.
+    settings.periodic.assign(static_cast<std::size_t>(settings.dimension), 0);
+    if (dict.has("periodic")) {
+        const std::vector<std::string> axes = dict.getStringList("periodic");
+        const std::vector<std::string> names{"x", "y", "z"};
+        for (const auto& axis : axes) {
+            const auto it = std::find(names.begin(), names.begin() + settings.dimension, axis);
+            if (it == names.begin() + settings.dimension)
+                dict.fail("periodic", "'" + axis + "' is not an axis of this case", "write periodic: [x] (or y, z)");
+            if (!settings.domain)
+                dict.fail("periodic", "a periodic axis needs the domain, whose extent is the period",
+                          "add domain: { min: (..), max: (..) }");
+            const auto a = static_cast<std::size_t>(it - names.begin());
+            const double steps = (settings.domain->max[a] - settings.domain->min[a]) / settings.dx;
+            if (std::fabs(steps - std::round(steps)) > 1e-6 * steps)
+                dict.fail("periodic", fmt::format("the period along {} ({} m) is not a whole number of dx", axis,
+                                                  settings.domain->max[a] - settings.domain->min[a]),
+                          "make the domain extent along the periodic axis a multiple of dx");
+            settings.periodic[a] = 1;
+        }
+    }
+
+    if (!dict.isDict("regions"))
+        dict.fail("regions", dict.has("regions") ? "expected a dictionary of regions"
+                                                 : "no regions are given",
+                  "add 'regions: { water: { type: fluid, shape: box, min: (0 0), max: (1 1) } }'");
+    const Dictionary regions = dict.subDict("regions");
+    const std::vector<std::string> names = regions.keys();
+    if (names.empty())
+        dict.fail("regions", "the regions dictionary is empty",
+                  "add at least one fluid region, for example 'water: { type: fluid, shape: box, "
+                  "min: (0 0), max: (1 1) }'");
+    for (const auto& name : names) settings.regions.push_back(readRegion(regions, name, settings));
+
+    const bool anyFluid = std::any_of(settings.regions.begin(), settings.regions.end(),
+                                      [](const RegionSettings& r) { return r.kind == ParticleKind::fluid; });
+    if (!anyFluid)
+        dict.fail("regions", "no region has 'type: fluid': there is nothing to simulate",
+                  "add a fluid region, for example 'water: { type: fluid, shape: box, min: (0 0), "
+                  "max: (1 1) }'");
+    return settings;
+}
+
+ParticleSettings readParticleDict(const std::filesystem::path& caseDir,
+                                  const std::vector<Override>& overrides)
+{
+    const Dictionary dict =
+        Dictionary::fromFile(caseDir / "system" / "particleDict", "system/particleDict", overrides);
+    return parseParticleDict(dict, caseDir);
+}
+
+double readReferenceDensity(const std::filesystem::path& caseDir)
+{
+    const Dictionary dict = Dictionary::fromFile(caseDir / "constant" / "physicalProperties",
+                                                 "constant/physicalProperties");
+    return dict.getNumber("rho0", Range::positive());
+}
+
+} // namespace marea

@@ -1,0 +1,78 @@
+#pragma once
+// system/particleDict: particle spacing, optional gmsh geometry and the regions that
+// genParticles fills with fluid or wall particles. Everything is checked here, before any
+// particle is made, so that a bad dictionary never leaves a half-generated case.
+#include "case/Dictionary.hpp"
+#include "core/ParticleKind.hpp"
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace marea {
+
+enum class RegionShape { box, circle, sphere, polygon, group };
+enum class FluidPlacement { lattice, meshNodes };
+// surface: the seed's virtual particles on the wall itself at dx/2, plus `layers` rows behind
+// at k dx; lattice: `layers` rows of the fluid's lattice behind the wall, at (k - 1/2) dx, as
+// the generalised wall (Adami et al. 2012) and dynamic boundaries need.
+enum class WallPlacement { surface, lattice };
+
+// Box sides in the order left, right (x), bottom, top (y), back, front (z):
+// side index = 2 * axis + (1 for the max face).
+enum class BoxSide { left, right, bottom, top, back, front };
+const std::vector<std::string>& boxSideNames();
+
+struct RegionSettings {
+    std::string name;
+    ParticleKind kind = ParticleKind::fluid;
+    RegionShape shape = RegionShape::box;
+    std::string group;                          // physical group of the .geo (shape group)
+    std::vector<double> min, max;               // box
+    std::vector<double> centre;                 // circle, sphere
+    double radius = 0.0;
+    std::vector<std::array<double, 2>> points;  // polygon, 2-D
+    FluidPlacement placement = FluidPlacement::lattice;
+    std::optional<double> rho;                  // fluid; rho0 of physicalProperties when unset
+    std::array<bool, 6> sides{true, true, true, true, true, true}; // box walls, by BoxSide
+    WallPlacement wallPlacement = WallPlacement::surface;
+    int layers = 0;                             // wall rows behind the wall (see WallPlacement)
+    int line = 0;                               // of the region in particleDict, for messages
+
+    bool hasSide(BoxSide side) const { return sides[static_cast<std::size_t>(side)]; }
+};
+
+struct ParticleDomain {
+    std::vector<double> min, max;
+};
+
+
+struct ParticleSettings {
+    int dimension = 2;
+    double dx = 0.0;
+    double hdx = 1.333;
+    std::string geometryName;                    // as written in the dictionary
+    std::optional<std::filesystem::path> geometry; // its path, known to exist
+    std::optional<ParticleDomain> domain;          // unset: particles' bounding box grown by 2 h
+    std::vector<std::uint8_t> periodic;            // per axis: 1 when the domain repeats along it
+    std::vector<RegionSettings> regions;         // in the order of the file
+    std::string file = "system/particleDict";    // how messages name the dictionary
+
+    double h() const { return hdx * dx; }
+    // Stops with an InputError that points at a region's line in the dictionary.
+    [[noreturn]] void failRegion(const RegionSettings& region, const std::string& problem,
+                                 const std::string& hint = {}) const;
+};
+
+ParticleSettings readParticleDict(const std::filesystem::path& caseDir,
+                                  const std::vector<Override>& overrides = {});
+// Same checks on an already parsed dictionary; caseDir locates the .geo file.
+ParticleSettings parseParticleDict(const Dictionary& dict, const std::filesystem::path& caseDir);
+
+// rho0 of constant/physicalProperties, the density of regions that give none; only this
+// key is read, the solver checks the rest of the file.
+double readReferenceDensity(const std::filesystem::path& caseDir);
+
+} // namespace marea

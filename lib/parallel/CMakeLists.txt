@@ -1,0 +1,2 @@
+marea_module(parallel INTERFACE)
+target_link_libraries(marea_parallel INTERFACE marea_core)

@@ -1,0 +1,2 @@
+marea_add_unit_test(test_dictionary test_dictionary.cpp)
+marea_add_unit_test(test_particleDict test_particleDict.cpp)

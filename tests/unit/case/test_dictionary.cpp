@@ -1,0 +1,176 @@
+// Dictionary errors: every kind of bad input names the file, the line, the key and what
+// was expected.
+#include "case/ControlDict.hpp"
+#include "case/Dictionary.hpp"
+#include "case/PhysicalProperties.hpp"
+#include "case/SphSchemes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+using namespace marea;
+
+namespace {
+
+InputError errorOf(const std::function<void()>& f)
+{
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e;
+    }
+    ADD_FAILURE() << "no InputError was thrown";
+    return InputError("", 0, "", "");
+}
+
+const char* goodControl = "application: wcsph\n"
+                          "endTime: 1\n"
+                          "deltaT: 1e-4\n"
+                          "writeInterval: 0.1\n";
+
+} // namespace
+
+TEST(Dictionary, UnknownKeySuggestsNearestWithLine)
+{
+    const auto e = errorOf([] {
+        parseControlDict(Dictionary::fromString(std::string(goodControl) + "endTmie: 2\n", "system/controlDict"));
+    });
+    EXPECT_EQ(e.file(), "system/controlDict");
+    EXPECT_EQ(e.line(), 5);
+    EXPECT_EQ(e.key(), "endTmie");
+    EXPECT_NE(std::string(e.what()).find("did you mean 'endTime'"), std::string::npos) << e.what();
+}
+
+TEST(Dictionary, MissingRequiredKey)
+{
+    const auto e = errorOf([] { parseControlDict(Dictionary::fromString("application: wcsph\nendTime: 1\n", "system/controlDict")); });
+    EXPECT_EQ(e.key(), "deltaT");
+    EXPECT_NE(e.problem().find("missing"), std::string::npos);
+}
+
+TEST(Dictionary, WrongTypeAndRange)
+{
+    auto e = errorOf([] {
+        parseControlDict(Dictionary::fromString("application: wcsph\nendTime: soon\ndeltaT: 1e-4\nwriteInterval: 1\n", "c"));
+    });
+    EXPECT_EQ(e.key(), "endTime");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(e.problem().find("soon"), std::string::npos);
+
+    e = errorOf([] {
+        parseControlDict(Dictionary::fromString("application: wcsph\nendTime: 1\ndeltaT: -1\nwriteInterval: 1\n", "c"));
+    });
+    EXPECT_EQ(e.key(), "deltaT");
+    EXPECT_NE(e.problem().find("out of range"), std::string::npos);
+}
+
+TEST(Dictionary, EndTimeBeforeStartTime)
+{
+    const auto e = errorOf([] {
+        parseControlDict(Dictionary::fromString("application: wcsph\nstartTime: 2\nendTime: 1\ndeltaT: 1e-4\nwriteInterval: 1\n", "c"));
+    });
+    EXPECT_EQ(e.key(), "endTime");
+}
+
+TEST(Dictionary, MalformedYamlNamesLine)
+{
+    const auto e = errorOf([] { Dictionary::fromString("a: 1\nb: [1, 2\nc: 3\n", "system/sphSchemes"); });
+    EXPECT_EQ(e.file(), "system/sphSchemes");
+    EXPECT_GE(e.line(), 2);
+}
+
+TEST(Dictionary, BadChoiceListsValidOnes)
+{
+    const auto e = errorOf([] { parseSphSchemes(Dictionary::fromString("kernel: { type: cubicSpilne }\n", "system/sphSchemes")); });
+    EXPECT_EQ(e.key(), "kernel.type");
+    EXPECT_NE(std::string(e.what()).find("wendlandC2"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("did you mean 'cubicSpline'"), std::string::npos);
+}
+
+TEST(Dictionary, CoefficientOutOfRange)
+{
+    auto e = errorOf([] { parseSphSchemes(Dictionary::fromString("viscosity: { type: artificial, alpha: -0.1 }\n", "s")); });
+    EXPECT_EQ(e.key(), "viscosity.alpha");
+    e = errorOf([] { parseSphSchemes(Dictionary::fromString("xsph: { epsilon: 1.5 }\n", "s")); });
+    EXPECT_EQ(e.key(), "xsph.epsilon");
+}
+
+TEST(Dictionary, WallTemperatureDefaultsToWhereTheWallParticlesAre)
+{
+    auto schemes = [](const std::string& text) { return parseSphSchemes(Dictionary::fromString(text, "system/sphSchemes")); };
+    // adami walls are lattice rows behind the wall surface: mirrored; the seed's walls sit on it: fixed.
+    EXPECT_EQ(schemes("walls: { type: adami }\nenergy: { type: conduction }\n").wallTemperature, WallTemperature::mirrored);
+    EXPECT_EQ(schemes("energy: { type: conduction }\n").wallTemperature, WallTemperature::fixed);
+    EXPECT_EQ(schemes("walls: { type: adami }\nenergy: { type: conduction, wallTemperature: fixed }\n").wallTemperature,
+              WallTemperature::fixed);
+    EXPECT_EQ(schemes("energy: { type: conduction, wallTemperature: mirrored }\n").wallTemperature,
+              WallTemperature::mirrored);
+
+    auto e = errorOf([&] { schemes("kernel: { type: cubicSpline }\nenergy:\n  type: conduction\n  wallTemperature: mirror\n"); });
+    EXPECT_EQ(e.file(), "system/sphSchemes");
+    EXPECT_EQ(e.line(), 4);
+    EXPECT_EQ(e.key(), "energy.wallTemperature");
+    EXPECT_NE(std::string(e.what()).find("mirrored, fixed"), std::string::npos);
+    e = errorOf([&] { schemes("energy: { type: none, wallTemperature: fixed }\n"); }); // only with conduction
+    EXPECT_EQ(e.key(), "energy.wallTemperature");
+}
+
+TEST(Dictionary, TransportVelocityNeedsSummationAndAPositivePressure)
+{
+    const std::string summation = "density: { equation: summation }\n";
+    const auto s = parseSphSchemes(Dictionary::fromString(summation + "transportVelocity: { backgroundPressure: 1000 }\n", "s"));
+    EXPECT_EQ(s.transportBackgroundPressure, 1000.0);
+    EXPECT_EQ(parseSphSchemes(Dictionary::fromString(summation, "s")).transportBackgroundPressure, 0.0);
+
+    auto e = errorOf([&] {
+        parseSphSchemes(Dictionary::fromString(summation + "transportVelocity: { backgroundPressure: 0 }\n", "s"));
+    });
+    EXPECT_EQ(e.key(), "transportVelocity.backgroundPressure");
+    e = errorOf([&] {
+        parseSphSchemes(Dictionary::fromString(summation + "transportVelocity: { backgroundPresure: 1 }\n", "s"));
+    });
+    EXPECT_EQ(e.key(), "transportVelocity.backgroundPresure");
+    EXPECT_NE(std::string(e.what()).find("did you mean 'backgroundPressure'"), std::string::npos);
+    e = errorOf([] {
+        parseSphSchemes(Dictionary::fromString("kernel: { type: quinticSpline }\ntransportVelocity: { backgroundPressure: 1 }\n",
+                                               "system/sphSchemes"));
+    });
+    EXPECT_EQ(e.file(), "system/sphSchemes");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.key(), "transportVelocity");
+    EXPECT_NE(e.problem().find("summation"), std::string::npos);
+}
+
+TEST(Dictionary, VectorsInBothNotations)
+{
+    const auto d = Dictionary::fromString("a: (0 -9.81)\nb: [1, 2.5]\nc: (1, 2, 3)\nd: (1 x)\n", "t");
+    EXPECT_EQ(d.getVector<2>("a"), Vector<2>(0.0, -9.81));
+    EXPECT_EQ(d.getVector<2>("b"), Vector<2>(1.0, 2.5));
+    EXPECT_EQ(d.getVector<3>("c"), Vector<3>(1.0, 2.0, 3.0));
+    EXPECT_THROW(d.getVector<2>("c"), InputError);
+    EXPECT_THROW(d.getVector<2>("d"), InputError);
+}
+
+TEST(Dictionary, OverridesReplaceNestedEntries)
+{
+    const auto dir = std::filesystem::temp_directory_path() / "marea_test_override";
+    std::filesystem::create_directories(dir / "system");
+    {
+        std::ofstream(dir / "system" / "sphSchemes") << "kernel: { type: cubicSpline }\n";
+        std::ofstream(dir / "system" / "controlDict") << goodControl;
+    }
+    EXPECT_EQ(readSphSchemes(dir, {{"kernel/type", "wendlandC2"}}).kernel, "wendlandC2");
+    EXPECT_DOUBLE_EQ(readControlDict(dir, {{"endTime", "0.25"}}).endTime, 0.25);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(Dictionary, PhysicalPropertiesNeedOneViscosity)
+{
+    const auto e = errorOf([] { parsePhysicalProperties(Dictionary::fromString("rho0: 1000\nnu: 1e-6\nmu: 1e-3\nc0: 10\n", "p")); });
+    EXPECT_EQ(e.key(), "mu");
+    const auto p = parsePhysicalProperties(Dictionary::fromString("rho0: 1000\nmu: 1e-3\nc0: 10\n", "p"));
+    EXPECT_NEAR(p.nu, 1e-6, 1e-18);
+}
