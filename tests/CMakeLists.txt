@@ -21,3 +21,5 @@ add_subdirectory(fuzz)
 # The module layout (no include circle, includes match the linked modules) and the code style.
 add_test(NAME moduleDependencies COMMAND ${MAREA_LINT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/lint/moduleDependencies.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(moduleDependencies PROPERTIES LABELS lint)
+add_test(NAME formatCheck COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/formatCheck.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(formatCheck PROPERTIES LABELS lint)

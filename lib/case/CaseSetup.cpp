@@ -7,9 +7,14 @@
 namespace marea {
 
 namespace {
-const std::array<std::string, 8> caseFiles{"system/controlDict", "system/sphSchemes", "system/particleDict",
-                                           "constant/physicalProperties", "constant/g",
-                                           "0/U", "0/p", "0/T"};
+const std::array<std::string, 8> caseFiles{"system/controlDict",
+                                           "system/sphSchemes",
+                                           "system/particleDict",
+                                           "constant/physicalProperties",
+                                           "constant/g",
+                                           "0/U",
+                                           "0/p",
+                                           "0/T"};
 
 std::vector<Override> overridesFor(const OverrideMap& m, const std::string& file)
 {

@@ -4,8 +4,7 @@
 
 namespace marea {
 
-std::vector<std::string> openFoamStyleArguments(int argc, char** argv,
-                                                const std::vector<std::string>& longNames)
+std::vector<std::string> openFoamStyleArguments(int argc, char** argv, const std::vector<std::string>& longNames)
 {
     std::vector<std::string> out;
     for (int i = 0; i < argc; ++i) {
@@ -13,8 +12,7 @@ std::vector<std::string> openFoamStyleArguments(int argc, char** argv,
         const bool singleDash = i > 0 && arg.size() > 2 && arg[0] == '-' && arg[1] != '-';
         if (singleDash) {
             const std::string name = arg.substr(1, arg.find('=') - 1);
-            if (std::find(longNames.begin(), longNames.end(), name) != longNames.end())
-                arg.insert(arg.begin(), '-');
+            if (std::find(longNames.begin(), longNames.end(), name) != longNames.end()) arg.insert(arg.begin(), '-');
         }
         out.push_back(std::move(arg));
     }

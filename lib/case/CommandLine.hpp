@@ -9,8 +9,7 @@ namespace marea {
 // argv with "-name" and "-name=value" turned into "--name", "--name=value" for every name in
 // longNames (given without dashes); other arguments are kept. The program name stays first,
 // so the result can be handed to CLI11 as an argc/argv pair (see argumentPointers).
-std::vector<std::string> openFoamStyleArguments(int argc, char** argv,
-                                                const std::vector<std::string>& longNames);
+std::vector<std::string> openFoamStyleArguments(int argc, char** argv, const std::vector<std::string>& longNames);
 
 // argv-style pointers into arguments, valid while arguments lives and is not changed.
 std::vector<char*> argumentPointers(std::vector<std::string>& arguments);

@@ -4,10 +4,9 @@ namespace marea {
 
 ControlSettings parseControlDict(const Dictionary& dict)
 {
-    dict.allowOnly({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT",
-                    "adjustTimeStep", "maxCo", "maxDeltaT", "writeControl", "writeInterval",
-                    "purgeWrite", "writePrecision", "timePrecision", "runTimeModifiable", "reorderEvery",
-                    "writeFormat", "functions"});
+    dict.allowOnly({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT", "adjustTimeStep", "maxCo",
+                    "maxDeltaT", "writeControl", "writeInterval", "purgeWrite", "writePrecision", "timePrecision",
+                    "runTimeModifiable", "reorderEvery", "writeFormat", "functions"});
     ControlSettings s;
     s.application = dict.getString("application");
     s.startFrom = dict.getChoice("startFrom", {"startTime", "latestTime"}, "latestTime") == "startTime"
@@ -24,9 +23,8 @@ ControlSettings parseControlDict(const Dictionary& dict)
     s.adjustTimeStep = dict.getBool("adjustTimeStep", true);
     s.maxCo = dict.getNumber("maxCo", 0.2, {0.0, 1.0, true});
     s.maxDeltaT = dict.getNumber("maxDeltaT", 1e300, Range::positive());
-    const std::string wc = dict.getChoice("writeControl",
-                                          {"timeStep", "runTime", "adjustableRunTime", "clockTime"},
-                                          "adjustableRunTime");
+    const std::string wc =
+        dict.getChoice("writeControl", {"timeStep", "runTime", "adjustableRunTime", "clockTime"}, "adjustableRunTime");
     s.writeControl = wc == "timeStep"    ? WriteControl::timeStep
                      : wc == "runTime"   ? WriteControl::runTime
                      : wc == "clockTime" ? WriteControl::clockTime
@@ -50,11 +48,9 @@ ControlSettings parseControlDict(const Dictionary& dict)
     return s;
 }
 
-ControlSettings readControlDict(const std::filesystem::path& caseDir,
-                                const std::vector<Override>& overrides)
+ControlSettings readControlDict(const std::filesystem::path& caseDir, const std::vector<Override>& overrides)
 {
-    return parseControlDict(
-        Dictionary::fromFile(caseDir / "system" / "controlDict", "system/controlDict", overrides));
+    return parseControlDict(Dictionary::fromFile(caseDir / "system" / "controlDict", "system/controlDict", overrides));
 }
 
 } // namespace marea

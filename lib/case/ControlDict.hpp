@@ -24,9 +24,9 @@ struct ControlSettings {
     double startTime = 0.0;
     StopAt stopAt = StopAt::endTime;
     double endTime = 0.0;
-    double deltaT = 0.0;        // first step; then adjusted when adjustTimeStep
+    double deltaT = 0.0; // first step; then adjusted when adjustTimeStep
     bool adjustTimeStep = true;
-    double maxCo = 0.2;         // acoustic Courant number on (c0 + |v|)
+    double maxCo = 0.2; // acoustic Courant number on (c0 + |v|)
     double maxDeltaT = 1e300;
     WriteControl writeControl = WriteControl::adjustableRunTime;
     double writeInterval = 0.0; // seconds, steps (timeStep) or wall-clock seconds (clockTime)
@@ -38,8 +38,7 @@ struct ControlSettings {
     std::vector<FunctionObjectSettings> functions;
 };
 
-ControlSettings readControlDict(const std::filesystem::path& caseDir,
-                                const std::vector<Override>& overrides = {});
+ControlSettings readControlDict(const std::filesystem::path& caseDir, const std::vector<Override>& overrides = {});
 ControlSettings parseControlDict(const Dictionary& dict);
 
 } // namespace marea

@@ -103,8 +103,7 @@ void applyOverride(YAML::Node root, const Override& o, const std::string& file)
     std::string part;
     while (std::getline(in, part, '/'))
         if (!part.empty()) parts.push_back(part);
-    if (parts.empty())
-        throw InputError(file, 0, o.keyPath, "an override needs a key", "write -set file/key=value");
+    if (parts.empty()) throw InputError(file, 0, o.keyPath, "an override needs a key", "write -set file/key=value");
     YAML::Node parsed;
     try {
         parsed = YAML::Load(o.value);
@@ -116,8 +115,7 @@ void applyOverride(YAML::Node root, const Override& o, const std::string& file)
     std::vector<YAML::Node> chain{root};
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
         YAML::Node next = chain.back()[parts[i]];
-        if (next && !next.IsMap())
-            throw InputError(file, 0, o.keyPath, "'" + parts[i] + "' is not a sub-dictionary");
+        if (next && !next.IsMap()) throw InputError(file, 0, o.keyPath, "'" + parts[i] + "' is not a sub-dictionary");
         chain.push_back(next);
     }
     chain.back()[parts.back()] = parsed;
@@ -141,8 +139,7 @@ Dictionary Dictionary::fromString(const std::string& text, const std::string& di
     }
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
     if (!root.IsMap())
-        throw InputError(displayName, root.Mark().line + 1, "",
-                         "expected a dictionary of 'key: value' entries");
+        throw InputError(displayName, root.Mark().line + 1, "", "expected a dictionary of 'key: value' entries");
     return Dictionary(root, std::make_shared<Context>(Context{displayName}), "");
 }
 
@@ -177,14 +174,16 @@ std::vector<std::string> Dictionary::keys() const
         // YAML allows a list or a dictionary as a key ("[a, b]: 1"); no case file has one.
         if (!entry.first.IsScalar())
             throw InputError(file(), entry.first.Mark().line + 1, path_.empty() ? "" : path_,
-                             "a key must be a word, not a list or a dictionary",
-                             "write each entry as 'name: value'");
+                             "a key must be a word, not a list or a dictionary", "write each entry as 'name: value'");
         out.push_back(entry.first.Scalar());
     }
     return out;
 }
 
-int Dictionary::line() const { return node_.Mark().line + 1; }
+int Dictionary::line() const
+{
+    return node_.Mark().line + 1;
+}
 
 int Dictionary::lineOf(const std::string& key) const
 {
@@ -193,8 +192,7 @@ int Dictionary::lineOf(const std::string& key) const
     return line();
 }
 
-void Dictionary::fail(const std::string& key, const std::string& problem,
-                      const std::string& hint) const
+void Dictionary::fail(const std::string& key, const std::string& problem, const std::string& hint) const
 {
     throw InputError(file(), key.empty() ? line() : lineOf(key), qualified(key), problem, hint);
 }
@@ -204,8 +202,7 @@ void Dictionary::allowOnly(const std::vector<std::string>& validKeys) const
     for (const auto& key : keys()) {
         if (std::find(validKeys.begin(), validKeys.end(), key) != validKeys.end()) continue;
         fail(key, "unknown key",
-             fmt::format("did you mean '{}'? valid keys here: {}", nearestWord(key, validKeys),
-                         joinWords(validKeys)));
+             fmt::format("did you mean '{}'? valid keys here: {}", nearestWord(key, validKeys), joinWords(validKeys)));
     }
 }
 
@@ -222,13 +219,15 @@ YAML::Node Dictionary::value(const std::string& key) const
     return node_[key];
 }
 
-bool Dictionary::isDict(const std::string& key) const { return has(key) && node_[key].IsMap(); }
+bool Dictionary::isDict(const std::string& key) const
+{
+    return has(key) && node_[key].IsMap();
+}
 
 Dictionary Dictionary::subDict(const std::string& key) const
 {
     const YAML::Node v = value(key);
-    if (!v.IsMap())
-        fail(key, "expected a sub-dictionary", "write it as '" + key + ": { name: value, ... }'");
+    if (!v.IsMap()) fail(key, "expected a sub-dictionary", "write it as '" + key + ": { name: value, ... }'");
     return Dictionary(v, context_, qualified(key));
 }
 
@@ -307,8 +306,7 @@ bool Dictionary::getBool(const std::string& key, bool fallback) const
     return has(key) ? getBool(key) : fallback;
 }
 
-std::string Dictionary::getChoice(const std::string& key,
-                                  const std::vector<std::string>& choices) const
+std::string Dictionary::getChoice(const std::string& key, const std::vector<std::string>& choices) const
 {
     const std::string word = getString(key);
     if (std::find(choices.begin(), choices.end(), word) == choices.end())
@@ -337,7 +335,8 @@ std::vector<std::string> Dictionary::getStringList(const std::string& key) const
     if (v.IsScalar()) {
         // OpenFOAM style "(left right bottom)".
         std::string body = v.Scalar();
-        std::replace_if(body.begin(), body.end(), [](char c) { return c == '(' || c == ')' || c == ','; }, ' ');
+        std::replace_if(
+            body.begin(), body.end(), [](char c) { return c == '(' || c == ')' || c == ','; }, ' ');
         std::istringstream in(body);
         std::string word;
         while (in >> word) out.push_back(word);

@@ -3,8 +3,8 @@
 // it came from, so every lookup failure becomes an InputError naming file, line and key.
 // Readers of the case files (controlDict, sphSchemes, ...) validate through this class and
 // turn the YAML into plain settings structs; nothing past them sees YAML.
-#include "core/Vector.hpp"
 #include "core/InputError.hpp"
+#include "core/Vector.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -78,11 +78,9 @@ public:
     std::vector<std::string> getStringList(const std::string& key) const;
     // A vector written "(0 -9.81)" as OpenFOAM users write it, or as a YAML list [0, -9.81].
     std::vector<double> getNumbers(const std::string& key) const;
-    template <int Dim>
-    Vector<Dim> getVector(const std::string& key) const;
+    template <int Dim> Vector<Dim> getVector(const std::string& key) const;
 
-    [[noreturn]] void fail(const std::string& key, const std::string& problem,
-                           const std::string& hint = {}) const;
+    [[noreturn]] void fail(const std::string& key, const std::string& problem, const std::string& hint = {}) const;
 
 private:
     struct Context {
@@ -103,15 +101,12 @@ std::optional<std::vector<double>> parseNumberList(const std::string& text);
 // The candidate closest to word by edit distance, for "did you mean" hints.
 std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates);
 
-template <int Dim>
-Vector<Dim> Dictionary::getVector(const std::string& key) const
+template <int Dim> Vector<Dim> Dictionary::getVector(const std::string& key) const
 {
     const std::vector<double> numbers = getNumbers(key);
     if (static_cast<int>(numbers.size()) != Dim) {
-        fail(key, "expected a vector of " + std::to_string(Dim) + " components, got " +
-                      std::to_string(numbers.size()),
-             Dim == 2 ? "write it as (x y), for example (0 -9.81)"
-                      : "write it as (x y z), for example (0 0 -9.81)");
+        fail(key, "expected a vector of " + std::to_string(Dim) + " components, got " + std::to_string(numbers.size()),
+             Dim == 2 ? "write it as (x y), for example (0 -9.81)" : "write it as (x y z), for example (0 0 -9.81)");
     }
     Vector<Dim> v;
     for (int d = 0; d < Dim; ++d) v[d] = numbers[static_cast<std::size_t>(d)];

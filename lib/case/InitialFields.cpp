@@ -6,14 +6,14 @@ namespace marea {
 
 namespace {
 
-FieldValue parseScalarForm(const Dictionary& dict, const std::string& key, const std::string& text,
-                           int components, bool allowHydrostatic, bool allowAdiabatic)
+FieldValue parseScalarForm(const Dictionary& dict, const std::string& key, const std::string& text, int components,
+                           bool allowHydrostatic, bool allowAdiabatic)
 {
     FieldValue v;
     v.source = dict.file() + ": " + (dict.path().empty() ? key : dict.path() + "." + key);
-    const std::string expected =
-        components == 1 ? "'uniform 0', 'expression <formula of x, y, z>'"
-                        : "'uniform (0 0)', 'expression <formula>, <formula>' (one per component)";
+    const std::string expected = components == 1
+                                     ? "'uniform 0', 'expression <formula of x, y, z>'"
+                                     : "'uniform (0 0)', 'expression <formula>, <formula>' (one per component)";
     const auto space = text.find_first_of(" \t");
     const std::string word = text.substr(0, space);
     const std::string rest = space == std::string::npos ? "" : text.substr(text.find_first_not_of(" \t", space));
@@ -31,8 +31,9 @@ FieldValue parseScalarForm(const Dictionary& dict, const std::string& key, const
     if (word == "uniform") {
         const auto numbers = parseNumberList(rest);
         if (!numbers || static_cast<int>(numbers->size()) != components)
-            dict.fail(key, fmt::format("expected {} number{} after 'uniform', got '{}'", components,
-                                       components == 1 ? "" : "s", rest),
+            dict.fail(key,
+                      fmt::format("expected {} number{} after 'uniform', got '{}'", components,
+                                  components == 1 ? "" : "s", rest),
                       "write " + expected);
         v.kind = FieldValue::Kind::uniform;
         v.numbers = *numbers;
@@ -71,9 +72,8 @@ FieldValue parseValue(const Dictionary& dict, const std::string& key, int compon
 
 } // namespace
 
-std::optional<FieldSpec> readInitialField(const std::filesystem::path& caseDir, const std::string& name,
-                                          int components, bool allowHydrostatic,
-                                          const std::vector<Override>& overrides)
+std::optional<FieldSpec> readInitialField(const std::filesystem::path& caseDir, const std::string& name, int components,
+                                          bool allowHydrostatic, const std::vector<Override>& overrides)
 {
     const std::filesystem::path path = caseDir / "0" / name;
     if (!std::filesystem::exists(path)) return std::nullopt;

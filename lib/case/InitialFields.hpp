@@ -21,23 +21,22 @@ namespace marea {
 struct FieldValue {
     enum class Kind { uniform, expression, hydrostatic, adiabatic };
     Kind kind = Kind::uniform;
-    std::vector<double> numbers;   // uniform
-    std::string expression;        // expression
-    std::string source;            // "0/U: regions.lid" for messages
+    std::vector<double> numbers; // uniform
+    std::string expression;      // expression
+    std::string source;          // "0/U: regions.lid" for messages
 };
 
 struct FieldSpec {
-    std::string name;                           // U, p, T
+    std::string name; // U, p, T
     int components = 1;
-    std::optional<FieldValue> internalField;    // fluid default
-    std::map<std::string, FieldValue> regions;  // by region name
-    std::string file;                           // "0/U"
-    std::map<std::string, int> regionLines;     // for messages about unknown regions
+    std::optional<FieldValue> internalField;   // fluid default
+    std::map<std::string, FieldValue> regions; // by region name
+    std::string file;                          // "0/U"
+    std::map<std::string, int> regionLines;    // for messages about unknown regions
 };
 
 // Reads 0/<name> when it exists; nullopt when the case has no such file.
-std::optional<FieldSpec> readInitialField(const std::filesystem::path& caseDir, const std::string& name,
-                                          int components, bool allowHydrostatic,
-                                          const std::vector<Override>& overrides = {});
+std::optional<FieldSpec> readInitialField(const std::filesystem::path& caseDir, const std::string& name, int components,
+                                          bool allowHydrostatic, const std::vector<Override>& overrides = {});
 
 } // namespace marea

@@ -26,14 +26,13 @@ std::vector<double> readPoint(const Dictionary& dict, const std::string& key, in
 {
     std::vector<double> v = dict.getNumbers(key);
     if (static_cast<int>(v.size()) != dimension)
-        dict.fail(key, fmt::format("expected {} components (dimension is {}), got {}", dimension,
-                                   dimension, v.size()),
+        dict.fail(key, fmt::format("expected {} components (dimension is {}), got {}", dimension, dimension, v.size()),
                   dimension == 2 ? "write it as (x y)" : "write it as (x y z)");
     return v;
 }
 
-void requireOrdered(const Dictionary& dict, const std::vector<double>& min,
-                    const std::vector<double>& max, const std::string& maxKey)
+void requireOrdered(const Dictionary& dict, const std::vector<double>& min, const std::vector<double>& max,
+                    const std::string& maxKey)
 {
     for (std::size_t d = 0; d < min.size(); ++d)
         if (!(min[d] < max[d]))
@@ -66,16 +65,14 @@ std::vector<std::array<double, 2>> readPolygon(const Dictionary& dict)
     std::vector<std::array<double, 2>> points;
     for (std::size_t i = 0; i + 1 < flat.size(); i += 2) points.push_back({flat[i], flat[i + 1]});
     if (points.size() < 3)
-        dict.fail("points", fmt::format("a polygon needs at least 3 corners, got {}", points.size()),
-                  hint);
+        dict.fail("points", fmt::format("a polygon needs at least 3 corners, got {}", points.size()), hint);
     double twiceArea = 0.0;
     for (std::size_t i = 0; i < points.size(); ++i) {
         const auto& a = points[i];
         const auto& b = points[(i + 1) % points.size()];
         twiceArea += a[0] * b[1] - b[0] * a[1];
     }
-    if (std::fabs(twiceArea) <= 0.0)
-        dict.fail("points", "the polygon has no area: its corners lie on one line", hint);
+    if (std::fabs(twiceArea) <= 0.0) dict.fail("points", "the polygon has no area: its corners lie on one line", hint);
     return points;
 }
 
@@ -96,8 +93,8 @@ std::array<bool, 6> readSides(const Dictionary& dict, int dimension)
         const auto it = std::find(valid.begin(), valid.end(), word);
         if (it == valid.end())
             dict.fail("sides",
-                      fmt::format("'{}' is not a side of a {}-D box; valid sides: {}", word,
-                                  dimension, fmt::join(valid, ", ")),
+                      fmt::format("'{}' is not a side of a {}-D box; valid sides: {}", word, dimension,
+                                  fmt::join(valid, ", ")),
                       fmt::format("did you mean '{}'?", nearestWord(word, valid)));
         const auto index = static_cast<std::size_t>(it - valid.begin());
         if (sides[index]) dict.fail("sides", "'" + word + "' is listed twice");
@@ -106,8 +103,7 @@ std::array<bool, 6> readSides(const Dictionary& dict, int dimension)
     return sides;
 }
 
-RegionSettings readRegion(const Dictionary& regions, const std::string& name,
-                          const ParticleSettings& settings)
+RegionSettings readRegion(const Dictionary& regions, const std::string& name, const ParticleSettings& settings)
 {
     if (!regions.isDict(name))
         regions.fail(name, "expected a region dictionary",
@@ -123,8 +119,9 @@ RegionSettings readRegion(const Dictionary& regions, const std::string& name,
     const bool fluid = region.kind == ParticleKind::fluid;
 
     if (dict.has("shape") == dict.has("group"))
-        dict.fail("", "give either 'shape' (a built-in shape) or 'group' (a physical group of "
-                      "the geometry file), not both and not neither",
+        dict.fail("",
+                  "give either 'shape' (a built-in shape) or 'group' (a physical group of "
+                  "the geometry file), not both and not neither",
                   "for example 'shape: box, min: (0 0), max: (1 1)' or 'group: water'");
 
     std::vector<std::string> valid{"type", "shape", "group"};
@@ -132,14 +129,14 @@ RegionSettings readRegion(const Dictionary& regions, const std::string& name,
         region.shape = RegionShape::group;
         region.group = dict.getString("group");
         if (!settings.geometry)
-            dict.fail("group", "'group' names a physical group of the geometry file, but "
-                               "particleDict gives no 'geometry'",
+            dict.fail("group",
+                      "'group' names a physical group of the geometry file, but "
+                      "particleDict gives no 'geometry'",
                       "add 'geometry: geometry.geo' (a gmsh file in system/) or use a built-in "
                       "'shape'");
     } else {
-        const std::vector<std::string> shapes = dim == 2
-                                                    ? std::vector<std::string>{"box", "circle", "polygon"}
-                                                    : std::vector<std::string>{"box", "sphere"};
+        const std::vector<std::string> shapes =
+            dim == 2 ? std::vector<std::string>{"box", "circle", "polygon"} : std::vector<std::string>{"box", "sphere"};
         const std::string shape = dict.getString("shape");
         if (dim == 2 && shape == "sphere")
             dict.fail("shape", "'sphere' is a 3-D shape and dimension is 2", "use 'shape: circle'");
@@ -219,7 +216,7 @@ ParticleSettings parseParticleDict(const Dictionary& dict, const std::filesystem
         const Dictionary domain = dict.subDict("domain");
         domain.allowOnly({"min", "max"});
         ParticleDomain bounds{readPoint(domain, "min", settings.dimension),
-                            readPoint(domain, "max", settings.dimension)};
+                              readPoint(domain, "max", settings.dimension)};
         requireOrdered(domain, bounds.min, bounds.max, "max");
         settings.domain = bounds;
     }
@@ -240,16 +237,16 @@ ParticleSettings parseParticleDict(const Dictionary& dict, const std::filesystem
             const auto a = static_cast<std::size_t>(it - names.begin());
             const double steps = (settings.domain->max[a] - settings.domain->min[a]) / settings.dx;
             if (std::fabs(steps - std::round(steps)) > 1e-6 * steps)
-                dict.fail("periodic", fmt::format("the period along {} ({} m) is not a whole number of dx", axis,
-                                                  settings.domain->max[a] - settings.domain->min[a]),
+                dict.fail("periodic",
+                          fmt::format("the period along {} ({} m) is not a whole number of dx", axis,
+                                      settings.domain->max[a] - settings.domain->min[a]),
                           "make the domain extent along the periodic axis a multiple of dx");
             settings.periodic[a] = 1;
         }
     }
 
     if (!dict.isDict("regions"))
-        dict.fail("regions", dict.has("regions") ? "expected a dictionary of regions"
-                                                 : "no regions are given",
+        dict.fail("regions", dict.has("regions") ? "expected a dictionary of regions" : "no regions are given",
                   "add 'regions: { water: { type: fluid, shape: box, min: (0 0), max: (1 1) } }'");
     const Dictionary regions = dict.subDict("regions");
     const std::vector<std::string> names = regions.keys();
@@ -268,18 +265,16 @@ ParticleSettings parseParticleDict(const Dictionary& dict, const std::filesystem
     return settings;
 }
 
-ParticleSettings readParticleDict(const std::filesystem::path& caseDir,
-                                  const std::vector<Override>& overrides)
+ParticleSettings readParticleDict(const std::filesystem::path& caseDir, const std::vector<Override>& overrides)
 {
-    const Dictionary dict =
-        Dictionary::fromFile(caseDir / "system" / "particleDict", "system/particleDict", overrides);
+    const Dictionary dict = Dictionary::fromFile(caseDir / "system" / "particleDict", "system/particleDict", overrides);
     return parseParticleDict(dict, caseDir);
 }
 
 double readReferenceDensity(const std::filesystem::path& caseDir)
 {
-    const Dictionary dict = Dictionary::fromFile(caseDir / "constant" / "physicalProperties",
-                                                 "constant/physicalProperties");
+    const Dictionary dict =
+        Dictionary::fromFile(caseDir / "constant" / "physicalProperties", "constant/physicalProperties");
     return dict.getNumber("rho0", Range::positive());
 }
 

@@ -29,17 +29,17 @@ struct RegionSettings {
     std::string name;
     ParticleKind kind = ParticleKind::fluid;
     RegionShape shape = RegionShape::box;
-    std::string group;                          // physical group of the .geo (shape group)
-    std::vector<double> min, max;               // box
-    std::vector<double> centre;                 // circle, sphere
+    std::string group;            // physical group of the .geo (shape group)
+    std::vector<double> min, max; // box
+    std::vector<double> centre;   // circle, sphere
     double radius = 0.0;
-    std::vector<std::array<double, 2>> points;  // polygon, 2-D
+    std::vector<std::array<double, 2>> points; // polygon, 2-D
     FluidPlacement placement = FluidPlacement::lattice;
-    std::optional<double> rho;                  // fluid; rho0 of physicalProperties when unset
+    std::optional<double> rho;                                     // fluid; rho0 of physicalProperties when unset
     std::array<bool, 6> sides{true, true, true, true, true, true}; // box walls, by BoxSide
     WallPlacement wallPlacement = WallPlacement::surface;
-    int layers = 0;                             // wall rows behind the wall (see WallPlacement)
-    int line = 0;                               // of the region in particleDict, for messages
+    int layers = 0; // wall rows behind the wall (see WallPlacement)
+    int line = 0;   // of the region in particleDict, for messages
 
     bool hasSide(BoxSide side) const { return sides[static_cast<std::size_t>(side)]; }
 };
@@ -48,17 +48,16 @@ struct ParticleDomain {
     std::vector<double> min, max;
 };
 
-
 struct ParticleSettings {
     int dimension = 2;
     double dx = 0.0;
     double hdx = 1.333;
-    std::string geometryName;                    // as written in the dictionary
+    std::string geometryName;                      // as written in the dictionary
     std::optional<std::filesystem::path> geometry; // its path, known to exist
     std::optional<ParticleDomain> domain;          // unset: particles' bounding box grown by 2 h
     std::vector<std::uint8_t> periodic;            // per axis: 1 when the domain repeats along it
-    std::vector<RegionSettings> regions;         // in the order of the file
-    std::string file = "system/particleDict";    // how messages name the dictionary
+    std::vector<RegionSettings> regions;           // in the order of the file
+    std::string file = "system/particleDict";      // how messages name the dictionary
 
     double h() const { return hdx * dx; }
     // Stops with an InputError that points at a region's line in the dictionary.
@@ -66,8 +65,7 @@ struct ParticleSettings {
                                  const std::string& hint = {}) const;
 };
 
-ParticleSettings readParticleDict(const std::filesystem::path& caseDir,
-                                  const std::vector<Override>& overrides = {});
+ParticleSettings readParticleDict(const std::filesystem::path& caseDir, const std::vector<Override>& overrides = {});
 // Same checks on an already parsed dictionary; caseDir locates the .geo file.
 ParticleSettings parseParticleDict(const Dictionary& dict, const std::filesystem::path& caseDir);
 

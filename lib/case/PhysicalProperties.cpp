@@ -31,11 +31,10 @@ PhysicalProperties parsePhysicalProperties(const Dictionary& dict)
     return p;
 }
 
-PhysicalProperties readPhysicalProperties(const std::filesystem::path& caseDir,
-                                          const std::vector<Override>& overrides)
+PhysicalProperties readPhysicalProperties(const std::filesystem::path& caseDir, const std::vector<Override>& overrides)
 {
-    return parsePhysicalProperties(Dictionary::fromFile(
-        caseDir / "constant" / "physicalProperties", "constant/physicalProperties", overrides));
+    return parsePhysicalProperties(
+        Dictionary::fromFile(caseDir / "constant" / "physicalProperties", "constant/physicalProperties", overrides));
 }
 
 std::vector<double> readGravity(const std::filesystem::path& caseDir, int dimension,
@@ -46,8 +45,9 @@ std::vector<double> readGravity(const std::filesystem::path& caseDir, int dimens
     dict.allowOnly({"dimensions", "value"});
     const std::vector<double> g = dict.getNumbers("value");
     if (static_cast<int>(g.size()) != dimension)
-        dict.fail("value", "expected " + std::to_string(dimension) + " components for a " +
-                               std::to_string(dimension) + "D case, got " + std::to_string(g.size()),
+        dict.fail("value",
+                  "expected " + std::to_string(dimension) + " components for a " + std::to_string(dimension) +
+                      "D case, got " + std::to_string(g.size()),
                   dimension == 2 ? "write value: (0 -9.81)" : "write value: (0 0 -9.81)");
     return g;
 }

@@ -12,8 +12,8 @@ enum class EquationOfStateType { tait, linear };
 
 struct PhysicalProperties {
     double rho0 = 1000.0;
-    double nu = 0.0;  // kinematic viscosity; from mu / rho0 when mu is given
-    double c0 = 0.0;  // numerical speed of sound
+    double nu = 0.0; // kinematic viscosity; from mu / rho0 when mu is given
+    double c0 = 0.0; // numerical speed of sound
     EquationOfStateType eos = EquationOfStateType::tait;
     double gamma = 7.0;
     double backgroundPressure = 0.0;

@@ -121,11 +121,9 @@ SchemeSettings parseSphSchemes(const Dictionary& dict)
     return s;
 }
 
-SchemeSettings readSphSchemes(const std::filesystem::path& caseDir,
-                              const std::vector<Override>& overrides)
+SchemeSettings readSphSchemes(const std::filesystem::path& caseDir, const std::vector<Override>& overrides)
 {
-    return parseSphSchemes(
-        Dictionary::fromFile(caseDir / "system" / "sphSchemes", "system/sphSchemes", overrides));
+    return parseSphSchemes(Dictionary::fromFile(caseDir / "system" / "sphSchemes", "system/sphSchemes", overrides));
 }
 
 } // namespace marea

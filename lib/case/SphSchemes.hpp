@@ -1,6 +1,6 @@
 #pragma once
 // system/sphSchemes: the formulation of a case, chosen once at start (like fvSchemes).
-// The choices reach the pair loop as types (see sph/Formulation.hpp), never as strings.
+// The choices reach the pair loop as types (see lib/formulation), never as strings.
 #include "case/Dictionary.hpp"
 
 #include <filesystem>
@@ -29,8 +29,8 @@ struct SchemeSettings {
     DiffusionModel diffusion = DiffusionModel::none;
     double diffusionDelta = 0.1;
     ViscosityModel viscosity = ViscosityModel::artificial;
-    double alpha = 0.1;   // Monaghan artificial viscosity, linear term
-    double beta = 0.0;    // quadratic term
+    double alpha = 0.1; // Monaghan artificial viscosity, linear term
+    double beta = 0.0;  // quadratic term
     WallModel walls = WallModel::virtualRepulsive;
     double repulsiveCoefficient = 0.02; // eq. 37: Gamma = coefficient c0^2 / y ...
     double xsphEpsilon = 0.0;           // eq. 32; 0 switches XSPH off
@@ -43,8 +43,7 @@ struct SchemeSettings {
     double transportBackgroundPressure = 0.0;
 };
 
-SchemeSettings readSphSchemes(const std::filesystem::path& caseDir,
-                              const std::vector<Override>& overrides = {});
+SchemeSettings readSphSchemes(const std::filesystem::path& caseDir, const std::vector<Override>& overrides = {});
 SchemeSettings parseSphSchemes(const Dictionary& dict);
 
 } // namespace marea

@@ -47,10 +47,10 @@ Expression::Expression(const std::string& text, int components, const std::strin
                                          n == 1 ? "" : "s", components),
                              components == 1 ? "write one formula" : "separate the components by commas: 10*x, -10*y");
     } catch (const mu::Parser::exception_type& e) {
-        throw InputError(file, 0, key,
-                         fmt::format("cannot read the expression '{}': {} (at character {})", text,
-                                     e.GetMsg(), e.GetPos() + 1),
-                         "use x, y, z, t, pi, + - * / ^ and functions such as sin, cos, sqrt, exp");
+        throw InputError(
+            file, 0, key,
+            fmt::format("cannot read the expression '{}': {} (at character {})", text, e.GetMsg(), e.GetPos() + 1),
+            "use x, y, z, t, pi, + - * / ^ and functions such as sin, cos, sqrt, exp");
     }
 }
 

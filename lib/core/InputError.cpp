@@ -5,8 +5,8 @@
 namespace marea {
 
 namespace {
-std::string compose(const std::string& file, int line, const std::string& key,
-                    const std::string& problem, const std::string& hint)
+std::string compose(const std::string& file, int line, const std::string& key, const std::string& problem,
+                    const std::string& hint)
 {
     std::string where = file;
     if (line > 0) where += fmt::format(":{}", line);
@@ -18,11 +18,9 @@ std::string compose(const std::string& file, int line, const std::string& key,
 }
 } // namespace
 
-InputError::InputError(std::string file, int line, std::string key, std::string problem,
-                       std::string hint)
-    : std::runtime_error(compose(file, line, key, problem, hint)),
-      file_(std::move(file)), line_(line), key_(std::move(key)),
-      problem_(std::move(problem)), hint_(std::move(hint))
+InputError::InputError(std::string file, int line, std::string key, std::string problem, std::string hint)
+    : std::runtime_error(compose(file, line, key, problem, hint)), file_(std::move(file)), line_(line),
+      key_(std::move(key)), problem_(std::move(problem)), hint_(std::move(hint))
 {
 }
 

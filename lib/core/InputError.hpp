@@ -8,8 +8,7 @@ namespace marea {
 
 class InputError : public std::runtime_error {
 public:
-    InputError(std::string file, int line, std::string key, std::string problem,
-               std::string hint = {});
+    InputError(std::string file, int line, std::string key, std::string problem, std::string hint = {});
 
     const std::string& file() const { return file_; }
     int line() const { return line_; }

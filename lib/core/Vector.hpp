@@ -5,7 +5,6 @@
 
 namespace marea {
 
-template <int Dim>
-using Vector = Eigen::Matrix<double, Dim, 1>;
+template <int Dim> using Vector = Eigen::Matrix<double, Dim, 1>;
 
 } // namespace marea

@@ -71,18 +71,15 @@ public:
     }
 
     template <typename T>
-    void dataset(const char* name, hid_t fileType, hid_t memoryType, const std::vector<T>& values,
-                 hsize_t columns)
+    void dataset(const char* name, hid_t fileType, hid_t memoryType, const std::vector<T>& values, hsize_t columns)
     {
         const hsize_t rows = columns == 0 ? 0 : values.size() / columns;
         const hsize_t dims[2] = {rows, columns};
         Handle space(H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr), H5Sclose);
-        Handle set(H5Dcreate2(file_.get(), name, fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                              H5P_DEFAULT),
+        Handle set(H5Dcreate2(file_.get(), name, fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                    H5Dclose);
         if (!space.valid() || !set.valid()) fail(name, "cannot create the dataset");
-        if (!values.empty() &&
-            H5Dwrite(set.get(), memoryType, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+        if (!values.empty() && H5Dwrite(set.get(), memoryType, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
             fail(name, "cannot write the dataset");
     }
 
@@ -91,11 +88,9 @@ public:
                    bool scalar = false)
     {
         Handle space(scalar ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &count, nullptr), H5Sclose);
-        Handle attr(H5Acreate2(file_.get(), name, fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                    H5Aclose);
+        Handle attr(H5Acreate2(file_.get(), name, fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
         if (!space.valid() || !attr.valid()) fail(name, "cannot create the attribute");
-        if (count > 0 && H5Awrite(attr.get(), memoryType, values) < 0)
-            fail(name, "cannot write the attribute");
+        if (count > 0 && H5Awrite(attr.get(), memoryType, values) < 0) fail(name, "cannot write the attribute");
     }
 
     // Fixed-length strings: simpler to read back than variable-length ones and
@@ -107,8 +102,7 @@ public:
         std::string buffer(width * values.size(), '\0');
         for (std::size_t i = 0; i < values.size(); ++i) buffer.replace(i * width, values[i].size(), values[i]);
         Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-        if (!type.valid() || H5Tset_size(type.get(), width) < 0 ||
-            H5Tset_strpad(type.get(), H5T_STR_NULLTERM) < 0)
+        if (!type.valid() || H5Tset_size(type.get(), width) < 0 || H5Tset_strpad(type.get(), H5T_STR_NULLTERM) < 0)
             fail(name, "cannot make the string type");
         attribute(name, type.get(), type.get(), buffer.data(), values.size(), scalar);
     }
@@ -165,8 +159,7 @@ void writeContents(Writer& w, const ParticleFileData& d)
     w.attribute("h", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &d.h, 1, true);
     w.strings("format", {particleFileFormat}, true);
     w.strings("regionNames", d.regionNames, false);
-    w.attribute("regionKinds", H5T_STD_U8LE, H5T_NATIVE_UINT8, d.regionKinds.data(),
-                d.regionKinds.size());
+    w.attribute("regionKinds", H5T_STD_U8LE, H5T_NATIVE_UINT8, d.regionKinds.data(), d.regionKinds.size());
     w.attribute("domainMin", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.domainMin.data(), dim);
     w.attribute("domainMax", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, d.domainMax.data(), dim);
     std::vector<std::uint8_t> periodic = d.periodic;
@@ -205,8 +198,7 @@ public:
             damaged(name, fmt::format("expected {} x {} values, found {} x {}", rows, columns, r, c));
         std::vector<T> values(rows * columns);
         Handle set(H5Dopen2(file_.get(), name, H5P_DEFAULT), H5Dclose);
-        if (!values.empty() &&
-            H5Dread(set.get(), memoryType, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+        if (!values.empty() && H5Dread(set.get(), memoryType, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
             damaged(name, "the dataset cannot be read");
         return values;
     }
@@ -222,8 +214,7 @@ public:
         return static_cast<hsize_t>(n);
     }
 
-    template <typename T>
-    std::vector<T> attribute(const char* name, hid_t memoryType) const
+    template <typename T> std::vector<T> attribute(const char* name, hid_t memoryType) const
     {
         std::vector<T> values(attributeCount(name));
         Handle attr(H5Aopen(file_.get(), name, H5P_DEFAULT), H5Aclose);
@@ -232,8 +223,7 @@ public:
         return values;
     }
 
-    template <typename T>
-    T scalar(const char* name, hid_t memoryType) const
+    template <typename T> T scalar(const char* name, hid_t memoryType) const
     {
         const std::vector<T> values = attribute<T>(name, memoryType);
         if (values.size() != 1) damaged(name, "expected a single value");
@@ -268,8 +258,7 @@ private:
     hid_t open(const std::filesystem::path& path) const
     {
         if (!std::filesystem::exists(path))
-            throw InputError(display_, 0, "", "there is no particle file " + path.string(),
-                             "run genParticles first");
+            throw InputError(display_, 0, "", "there is no particle file " + path.string(), "run genParticles first");
         if (H5Fis_hdf5(path.c_str()) <= 0) damaged("", "this is not an HDF5 file");
         const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
         if (id < 0) damaged("", "HDF5 cannot open it (truncated or corrupt)");
@@ -319,8 +308,7 @@ ParticleFileData readContents(const Reader& r)
     for (std::size_t i = 0; i < d.size(); ++i) {
         if (d.kind[i] > 1) r.damaged("kind", fmt::format("particle {} has kind {}", i, d.kind[i]));
         if (d.region[i] < 0 || static_cast<std::size_t>(d.region[i]) >= d.regionNames.size())
-            r.damaged("region", fmt::format("particle {} names region {} of {}", i, d.region[i],
-                                            d.regionNames.size()));
+            r.damaged("region", fmt::format("particle {} names region {} of {}", i, d.region[i], d.regionNames.size()));
     }
     return d;
 }

@@ -13,12 +13,12 @@ namespace marea {
 struct ParticleFileData {
     int dimension = 2;
     double dx = 0, hdx = 0, h = 0;
-    std::vector<double> position;      // N*dimension, row-major (x0 y0 x1 y1 ...)
-    std::vector<double> normal;        // N*dimension, zero rows for fluid
-    std::vector<double> mass;          // N
-    std::vector<std::uint8_t> kind;    // N, 0 fluid 1 wall
-    std::vector<std::int32_t> region;  // N, index into regionNames
-    std::vector<std::int64_t> id;      // N
+    std::vector<double> position;     // N*dimension, row-major (x0 y0 x1 y1 ...)
+    std::vector<double> normal;       // N*dimension, zero rows for fluid
+    std::vector<double> mass;         // N
+    std::vector<std::uint8_t> kind;   // N, 0 fluid 1 wall
+    std::vector<std::int32_t> region; // N, index into regionNames
+    std::vector<std::int64_t> id;     // N
     std::vector<std::string> regionNames;
     std::vector<std::uint8_t> regionKinds;
     std::vector<double> domainMin, domainMax; // dimension each

@@ -14,27 +14,17 @@ namespace marea {
 
 namespace {
 
-std::string xmlEscaped(const std::string &text)
+std::string xmlEscaped(const std::string& text)
 {
     std::string out;
     out.reserve(text.size());
     for (const char c : text) {
         switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        default:
-            out += c;
-            break;
+        case '&': out += "&amp;"; break;
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '"': out += "&quot;"; break;
+        default: out += c; break;
         }
     }
     return out;
@@ -44,11 +34,11 @@ std::string xmlEscaped(const std::string &text)
 
 PvdCollection::PvdCollection(std::filesystem::path file) : file_(std::move(file)) {}
 
-PvdCollection PvdCollection::scan(const std::filesystem::path &caseDir, const std::string &caseName,
-                                  const std::vector<std::string> &partNames)
+PvdCollection PvdCollection::scan(const std::filesystem::path& caseDir, const std::string& caseName,
+                                  const std::vector<std::string>& partNames)
 {
     PvdCollection collection(caseDir / (caseName + ".pvd"));
-    for (const auto &[time, name] : listTimeDirectories(caseDir)) {
+    for (const auto& [time, name] : listTimeDirectories(caseDir)) {
         std::vector<std::string> files(partNames.size());
         bool any = false;
         for (std::size_t i = 0; i < partNames.size(); ++i) {
@@ -58,25 +48,23 @@ PvdCollection PvdCollection::scan(const std::filesystem::path &caseDir, const st
                 any = true;
             }
         }
-        if (any)
-            collection.add(time, name, files);
+        if (any) collection.add(time, name, files);
     }
     return collection;
 }
 
-void PvdCollection::add(double time, const std::string &timeName,
-                        const std::vector<std::string> &files)
+void PvdCollection::add(double time, const std::string& timeName, const std::vector<std::string>& files)
 {
     remove(timeName);
     Entry entry{time, timeName, files};
-    const auto at = std::upper_bound(entries_.begin(), entries_.end(), time,
-                                     [](double t, const Entry &e) { return t < e.time; });
+    const auto at =
+        std::upper_bound(entries_.begin(), entries_.end(), time, [](double t, const Entry& e) { return t < e.time; });
     entries_.insert(at, std::move(entry));
 }
 
-void PvdCollection::remove(const std::string &timeName)
+void PvdCollection::remove(const std::string& timeName)
 {
-    std::erase_if(entries_, [&timeName](const Entry &e) { return e.timeName == timeName; });
+    std::erase_if(entries_, [&timeName](const Entry& e) { return e.timeName == timeName; });
 }
 
 void PvdCollection::write() const
@@ -85,18 +73,16 @@ void PvdCollection::write() const
     text << "<?xml version=\"1.0\"?>\n"
             "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
             "  <Collection>\n";
-    for (const Entry &entry : entries_) {
+    for (const Entry& entry : entries_) {
         // The timestep is the directory name, so a collection rebuilt by scan() on restart
         // is the same file as the one kept during the run.
         const std::string timestep = xmlEscaped(entry.timeName);
         for (std::size_t part = 0; part < entry.files.size(); ++part) {
-            if (entry.files[part].empty())
-                continue;
+            if (entry.files[part].empty()) continue;
             // Forward slashes: the path is relative to the .pvd and read by ParaView
             // on any system.
-            text << "    <DataSet timestep=\"" << timestep << "\" group=\"\" part=\"" << part
-                 << "\" file=\"" << xmlEscaped(entry.timeName + "/" + entry.files[part])
-                 << "\"/>\n";
+            text << "    <DataSet timestep=\"" << timestep << "\" group=\"\" part=\"" << part << "\" file=\""
+                 << xmlEscaped(entry.timeName + "/" + entry.files[part]) << "\"/>\n";
         }
     }
     text << "  </Collection>\n</VTKFile>\n";
@@ -111,8 +97,7 @@ void PvdCollection::write() const
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         if (!out) {
-            throw std::runtime_error("cannot write " + temporary.string() + ": " +
-                                     std::strerror(errno));
+            throw std::runtime_error("cannot write " + temporary.string() + ": " + std::strerror(errno));
         }
         const std::string content = text.str();
         out.write(content.data(), static_cast<std::streamsize>(content.size()));
@@ -121,8 +106,7 @@ void PvdCollection::write() const
             const int reason = errno;
             std::error_code ignored;
             std::filesystem::remove(temporary, ignored);
-            throw std::runtime_error("cannot write " + temporary.string() + ": " +
-                                     std::strerror(reason));
+            throw std::runtime_error("cannot write " + temporary.string() + ": " + std::strerror(reason));
         }
     }
     std::error_code error;

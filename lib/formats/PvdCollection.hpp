@@ -24,18 +24,18 @@ public:
     // Rebuilds the list from the time directories of caseDir that hold at least one of the
     // part files (a restart continues the collection of the run it restarts). The initial
     // `0` directory of a case only counts when it holds part files.
-    static PvdCollection scan(const std::filesystem::path &caseDir, const std::string &caseName,
-                              const std::vector<std::string> &partNames);
+    static PvdCollection scan(const std::filesystem::path& caseDir, const std::string& caseName,
+                              const std::vector<std::string>& partNames);
 
     // Adds a write time, or replaces the one of the same name (a time written again).
-    void add(double time, const std::string &timeName, const std::vector<std::string> &files);
+    void add(double time, const std::string& timeName, const std::vector<std::string>& files);
     // Drops a time (purgeWrite deleted its directory); an unknown name is ignored.
-    void remove(const std::string &timeName);
+    void remove(const std::string& timeName);
     // Throws std::runtime_error naming the file when it cannot be written.
     void write() const;
 
-    const std::filesystem::path &file() const { return file_; }
-    const std::vector<Entry> &entries() const { return entries_; }
+    const std::filesystem::path& file() const { return file_; }
+    const std::vector<Entry>& entries() const { return entries_; }
 
 private:
     std::filesystem::path file_;

@@ -50,21 +50,21 @@ struct StateFileView {
     std::size_t size() const { return mass.size(); }
 };
 
-StateFileView view(const StateFileData &data);
+StateFileView view(const StateFileData& data);
 
-inline constexpr const char *stateFileFormat = "marea-state-1";
+inline constexpr const char* stateFileFormat = "marea-state-1";
 
 // Throws std::invalid_argument when the arrays disagree in size (a bug in the caller) and
 // std::runtime_error naming the file when it cannot be written.
-void writeStateFile(const std::filesystem::path &file, const StateFileView &data);
+void writeStateFile(const std::filesystem::path& file, const StateFileView& data);
 
-inline void writeStateFile(const std::filesystem::path &file, const StateFileData &data)
+inline void writeStateFile(const std::filesystem::path& file, const StateFileData& data)
 {
     writeStateFile(file, view(data));
 }
 
 // A missing, foreign, corrupt or truncated file, or arrays that disagree in size, are an
 // InputError naming the file and the dataset (or attribute) at fault.
-StateFileData readStateFile(const std::filesystem::path &file);
+StateFileData readStateFile(const std::filesystem::path& file);
 
 } // namespace marea

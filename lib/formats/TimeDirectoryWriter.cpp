@@ -10,24 +10,23 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char *writingSuffix = ".writing";
+const char* writingSuffix = ".writing";
 
-bool isLeftover(const std::string &name)
+bool isLeftover(const std::string& name)
 {
     const std::string suffix = writingSuffix;
     return name.size() > suffix.size() + 1 && name.front() == '.' &&
            name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-[[noreturn]] void fail(const fs::path &path, const std::error_code &error)
+[[noreturn]] void fail(const fs::path& path, const std::error_code& error)
 {
     throw std::runtime_error("cannot write " + path.string() + ": " + error.message());
 }
 
 } // namespace
 
-TimeDirectoryWriter::TimeDirectoryWriter(fs::path caseDir, const std::string &caseName,
-                                         VtpOptions vtpOptions)
+TimeDirectoryWriter::TimeDirectoryWriter(fs::path caseDir, const std::string& caseName, VtpOptions vtpOptions)
     : caseDir_(std::move(caseDir)), vtpOptions_(vtpOptions),
       collection_(PvdCollection::scan(caseDir_, caseName, {fluidFile, wallsFile}))
 {
@@ -37,9 +36,8 @@ void TimeDirectoryWriter::removeLeftovers() const
 {
     std::error_code error;
     fs::directory_iterator it(caseDir_, error);
-    if (error)
-        return;
-    for (const fs::directory_entry &entry : it) {
+    if (error) return;
+    for (const fs::directory_entry& entry : it) {
         std::error_code ignored;
         if (isLeftover(entry.path().filename().string()) && entry.is_directory(ignored)) {
             fs::remove_all(entry.path(), ignored);
@@ -47,20 +45,17 @@ void TimeDirectoryWriter::removeLeftovers() const
     }
 }
 
-fs::path TimeDirectoryWriter::write(double time, const std::string &timeName,
-                                    const TimeDirectoryContent &content)
+fs::path TimeDirectoryWriter::write(double time, const std::string& timeName, const TimeDirectoryContent& content)
 {
     if (timeName.empty() || timeName.front() == '.' || timeName.find('/') != std::string::npos) {
-        throw std::invalid_argument("TimeDirectoryWriter: '" + timeName +
-                                    "' is not a time-directory name");
+        throw std::invalid_argument("TimeDirectoryWriter: '" + timeName + "' is not a time-directory name");
     }
     removeLeftovers();
     const fs::path staging = caseDir_ / ("." + timeName + writingSuffix);
     const fs::path target = caseDir_ / timeName;
     std::error_code error;
     fs::create_directory(staging, error);
-    if (error)
-        fail(staging, error);
+    if (error) fail(staging, error);
 
     try {
         writeVtp(staging / fluidFile, content.fluid, vtpOptions_);
@@ -69,16 +64,14 @@ fs::path TimeDirectoryWriter::write(double time, const std::string &timeName,
 
         if (!fs::exists(target, error)) {
             fs::rename(staging, target, error);
-            if (error)
-                fail(target, error);
+            if (error) fail(target, error);
         } else {
             // An existing directory may hold what we did not write, above all the initial
             // fields of 0/: replace our files in it, each by one atomic rename, and keep
             // the rest.
-            for (const char *name : {fluidFile, wallsFile, stateFile}) {
+            for (const char* name : {fluidFile, wallsFile, stateFile}) {
                 fs::rename(staging / name, target / name, error);
-                if (error)
-                    fail(target / name, error);
+                if (error) fail(target / name, error);
             }
             fs::remove_all(staging, error);
         }
@@ -93,15 +86,14 @@ fs::path TimeDirectoryWriter::write(double time, const std::string &timeName,
     return target;
 }
 
-void TimeDirectoryWriter::remove(const std::string &timeName)
+void TimeDirectoryWriter::remove(const std::string& timeName)
 {
     const fs::path directory = caseDir_ / timeName;
     std::error_code error;
-    for (const char *name : {fluidFile, wallsFile, stateFile}) {
+    for (const char* name : {fluidFile, wallsFile, stateFile}) {
         fs::remove(directory / name, error);
         if (error) {
-            throw std::runtime_error("cannot remove " + (directory / name).string() + ": " +
-                                     error.message());
+            throw std::runtime_error("cannot remove " + (directory / name).string() + ": " + error.message());
         }
     }
     if (fs::is_directory(directory, error) && fs::is_empty(directory, error)) {

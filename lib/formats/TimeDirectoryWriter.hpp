@@ -30,27 +30,25 @@ struct TimeDirectoryData {
 
 class TimeDirectoryWriter {
 public:
-    static constexpr const char *fluidFile = "fluid.vtp";
-    static constexpr const char *wallsFile = "walls.vtp";
-    static constexpr const char *stateFile = "state.h5";
+    static constexpr const char* fluidFile = "fluid.vtp";
+    static constexpr const char* wallsFile = "walls.vtp";
+    static constexpr const char* stateFile = "state.h5";
 
     // Picks up the write times already in the case (a restart), so the collection lists
     // them too. The collection is <caseDir>/<caseName>.pvd.
-    TimeDirectoryWriter(std::filesystem::path caseDir, const std::string &caseName,
-                        VtpOptions vtpOptions = {});
+    TimeDirectoryWriter(std::filesystem::path caseDir, const std::string& caseName, VtpOptions vtpOptions = {});
 
     // Returns the directory written. Throws std::runtime_error naming the path and the reason
     // when it cannot be written; the case is then as it was, but for the collection.
-    std::filesystem::path write(double time, const std::string &timeName,
-                                const TimeDirectoryContent &content);
+    std::filesystem::path write(double time, const std::string& timeName, const TimeDirectoryContent& content);
 
     // purgeWrite: removes the files this class writes from <timeName>/, the directory itself
     // once empty, and the time from the collection. Other files (the initial fields a user
     // keeps in 0/) stay.
-    void remove(const std::string &timeName);
+    void remove(const std::string& timeName);
 
-    const PvdCollection &collection() const { return collection_; }
-    const std::filesystem::path &caseDir() const { return caseDir_; }
+    const PvdCollection& collection() const { return collection_; }
+    const std::filesystem::path& caseDir() const { return caseDir_; }
 
 private:
     void removeLeftovers() const;

@@ -22,12 +22,12 @@ std::string timeName(double time, int precision);
 // number (then by name). `constant`, `system`, hidden directories (".0.05.writing" left by
 // a killed write) and anything else that is not a number are not times. An absent caseDir
 // has no times.
-std::vector<TimeDirectory> listTimeDirectories(const std::filesystem::path &caseDir);
+std::vector<TimeDirectory> listTimeDirectories(const std::filesystem::path& caseDir);
 
 // The last of listTimeDirectories, if any.
-std::optional<TimeDirectory> latestTime(const std::filesystem::path &caseDir);
+std::optional<TimeDirectory> latestTime(const std::filesystem::path& caseDir);
 
 // The number a directory name stands for, when the whole name is one finite number.
-std::optional<double> parseTimeName(const std::string &name);
+std::optional<double> parseTimeName(const std::string& name);
 
 } // namespace marea

@@ -33,10 +33,7 @@ struct VtpContent {
     std::vector<PointField> fields;
     std::vector<PointIdField> idFields;
 
-    std::size_t size() const
-    {
-        return dimension > 0 ? positions.size() / static_cast<std::size_t>(dimension) : 0;
-    }
+    std::size_t size() const { return dimension > 0 ? positions.size() / static_cast<std::size_t>(dimension) : 0; }
 };
 
 // What writeVtp reads: views of arrays that the caller owns (the solver's particle set
@@ -60,13 +57,10 @@ struct VtpView {
     std::vector<PointFieldView> fields;
     std::vector<PointIntegerFieldView> integerFields;
 
-    std::size_t size() const
-    {
-        return dimension > 0 ? positions.size() / static_cast<std::size_t>(dimension) : 0;
-    }
+    std::size_t size() const { return dimension > 0 ? positions.size() / static_cast<std::size_t>(dimension) : 0; }
 };
 
-VtpView view(const VtpContent &content);
+VtpView view(const VtpContent& content);
 
 struct VtpOptions {
     // zlib level 1..9. Particle data compresses little better at 9 than at 1 and takes
@@ -78,11 +72,9 @@ struct VtpOptions {
 // a bug in the caller) and std::runtime_error naming the file and the reason when the file
 // cannot be written (missing or read-only folder, disk full). Scalar and integer fields,
 // and vectors already of 3 components, go to VTK without a copy.
-void writeVtp(const std::filesystem::path &file, const VtpView &content,
-              const VtpOptions &options = {});
+void writeVtp(const std::filesystem::path& file, const VtpView& content, const VtpOptions& options = {});
 
-inline void writeVtp(const std::filesystem::path &file, const VtpContent &content,
-                     const VtpOptions &options = {})
+inline void writeVtp(const std::filesystem::path& file, const VtpContent& content, const VtpOptions& options = {})
 {
     writeVtp(file, view(content), options);
 }

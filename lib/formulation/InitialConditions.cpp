@@ -19,12 +19,12 @@ std::string regionList(const std::vector<Region>& regions)
 }
 
 // The value source of every particle: the region's own entry, else internalField for fluid.
-template <int Dim>
-std::vector<const FieldValue*> valuePerParticle(const ParticleSet<Dim>& p, const FieldSpec& spec)
+template <int Dim> std::vector<const FieldValue*> valuePerParticle(const ParticleSet<Dim>& p, const FieldSpec& spec)
 {
     std::vector<const FieldValue*> perRegion(p.regions.size(), nullptr);
     for (const auto& [name, value] : spec.regions) {
-        const auto it = std::find_if(p.regions.begin(), p.regions.end(), [&](const Region& r) { return r.name == name; });
+        const auto it =
+            std::find_if(p.regions.begin(), p.regions.end(), [&](const Region& r) { return r.name == name; });
         if (it == p.regions.end())
             throw InputError(spec.file, spec.regionLines.at(name), "regions." + name,
                              "no region of this name in constant/particles.h5",
@@ -52,8 +52,8 @@ std::vector<double> valueAt(const FieldValue& v, const Vector<Dim>& x, int compo
 
 // p = rho0 |g| (top - height): the top is the highest particle of the region plus dx/2.
 template <int Dim>
-std::vector<double> hydrostaticPressure(const ParticleSet<Dim>& p, const Vector<Dim>& gravity,
-                                        double rho0, const std::string& source)
+std::vector<double> hydrostaticPressure(const ParticleSet<Dim>& p, const Vector<Dim>& gravity, double rho0,
+                                        const std::string& source)
 {
     const double g = gravity.norm();
     if (g == 0.0) {
@@ -126,13 +126,16 @@ void applyInitialFields(ParticleSet<Dim>& p, const InitialFieldSet& fields, cons
         for (std::size_t i = 0; i < p.size(); ++i) {
             const FieldValue* v = sources[i];
             // An adiabatic wall carries the fluid's start value only for the look of the output.
-            if (v && v->kind == FieldValue::Kind::adiabatic) v = fields.T->internalField ? &*fields.T->internalField : nullptr;
+            if (v && v->kind == FieldValue::Kind::adiabatic)
+                v = fields.T->internalField ? &*fields.T->internalField : nullptr;
             if (v) p.temperature[i] = valueAt<Dim>(*v, p.position[i], 1, parsed)[0];
         }
     }
 }
 
-template void applyInitialFields<2>(ParticleSet<2>&, const InitialFieldSet&, const AnyEquationOfState&, const Vector<2>&);
-template void applyInitialFields<3>(ParticleSet<3>&, const InitialFieldSet&, const AnyEquationOfState&, const Vector<3>&);
+template void applyInitialFields<2>(ParticleSet<2>&, const InitialFieldSet&, const AnyEquationOfState&,
+                                    const Vector<2>&);
+template void applyInitialFields<3>(ParticleSet<3>&, const InitialFieldSet&, const AnyEquationOfState&,
+                                    const Vector<3>&);
 
 } // namespace marea

@@ -1,10 +1,10 @@
 #pragma once
 // Applies 0/U, 0/p and 0/T to the particles: the fluid takes internalField, any region
 // listed under `regions` (fluid or wall) takes its own value. Pressure becomes density
-// through the equation of state (the hydrostatic start is the corrected seed eq. 38).
+// through the equation of state (the hydrostatic start is the corrected eq. 38 of the paper).
 #include "case/InitialFields.hpp"
-#include "particles/ParticleSet.hpp"
 #include "formulation/EquationOfStateChoice.hpp"
+#include "particles/ParticleSet.hpp"
 
 #include <map>
 #include <optional>
@@ -16,7 +16,7 @@ struct InitialFieldSet {
 };
 
 template <int Dim>
-void applyInitialFields(ParticleSet<Dim>& particles, const InitialFieldSet& fields,
-                        const AnyEquationOfState& eos, const Vector<Dim>& gravity);
+void applyInitialFields(ParticleSet<Dim>& particles, const InitialFieldSet& fields, const AnyEquationOfState& eos,
+                        const Vector<Dim>& gravity);
 
 } // namespace marea

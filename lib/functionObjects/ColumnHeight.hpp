@@ -11,12 +11,12 @@ namespace marea {
 
 template <int Dim> class ColumnHeight : public TabulatedFunctionObject<Dim> {
 public:
-    static constexpr const char *typeName = "columnHeight";
+    static constexpr const char* typeName = "columnHeight";
 
-    ColumnHeight(const FunctionObjectSettings &settings, const std::vector<Region> &regions);
+    ColumnHeight(const FunctionObjectSettings& settings, const std::vector<Region>& regions);
 
 private:
-    void sample(const ParticleSet<Dim> &particles, std::vector<double> &values) override;
+    void sample(const ParticleSet<Dim>& particles, std::vector<double>& values) override;
 
     Vector<Dim> axis_;
     Vector<Dim> bandMin_;

@@ -16,7 +16,7 @@ public:
     explicit DatFile(std::filesystem::path path);
 
     bool isOpen() const { return file_ != nullptr; }
-    const std::filesystem::path &path() const { return path_; }
+    const std::filesystem::path& path() const { return path_; }
 
     // Writes text and a newline, then flushes.
     void writeLine(std::string_view text);
@@ -24,7 +24,7 @@ public:
 
 private:
     struct Closer {
-        void operator()(std::FILE *file) const { std::fclose(file); }
+        void operator()(std::FILE* file) const { std::fclose(file); }
     };
     std::filesystem::path path_;
     std::unique_ptr<std::FILE, Closer> file_;

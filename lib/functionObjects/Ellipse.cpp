@@ -8,7 +8,7 @@
 namespace marea {
 
 template <int Dim>
-Ellipse<Dim>::Ellipse(const FunctionObjectSettings &settings, const std::vector<Region> &regions)
+Ellipse<Dim>::Ellipse(const FunctionObjectSettings& settings, const std::vector<Region>& regions)
     : TabulatedFunctionObject<Dim>(settings, {"region"}), selection_(settings.dict, regions)
 {
     if constexpr (Dim != 2)
@@ -24,26 +24,22 @@ Ellipse<Dim>::Ellipse(const FunctionObjectSettings &settings, const std::vector<
     this->addColumn("angle", "deg");
 }
 
-template <int Dim>
-void Ellipse<Dim>::sample(const ParticleSet<Dim> &particles, std::vector<double> &values)
+template <int Dim> void Ellipse<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
 {
     if constexpr (Dim == 2) {
         double totalMass = 0.0;
         Eigen::Vector2d centre = Eigen::Vector2d::Zero();
         for (std::size_t i = 0; i < particles.fluidCount; ++i) {
-            if (!selection_.contains(particles, i))
-                continue;
+            if (!selection_.contains(particles, i)) continue;
             totalMass += particles.mass[i];
             centre += particles.mass[i] * particles.position[i];
         }
-        if (!(totalMass > 0.0))
-            return; // no fluid: the columns stay NaN
+        if (!(totalMass > 0.0)) return; // no fluid: the columns stay NaN
         centre /= totalMass;
 
         Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
         for (std::size_t i = 0; i < particles.fluidCount; ++i) {
-            if (!selection_.contains(particles, i))
-                continue;
+            if (!selection_.contains(particles, i)) continue;
             const Eigen::Vector2d r = particles.position[i] - centre;
             covariance += particles.mass[i] * r * r.transpose();
         }
@@ -58,18 +54,15 @@ void Ellipse<Dim>::sample(const ParticleSet<Dim> &particles, std::vector<double>
         double majorExtent = 0.0;
         double minorExtent = 0.0;
         for (std::size_t i = 0; i < particles.fluidCount; ++i) {
-            if (!selection_.contains(particles, i))
-                continue;
+            if (!selection_.contains(particles, i)) continue;
             const Eigen::Vector2d r = particles.position[i] - centre;
             majorExtent = std::max(majorExtent, std::abs(r.dot(major)));
             minorExtent = std::max(minorExtent, std::abs(r.dot(minor)));
         }
 
         double angle = std::atan2(major.y(), major.x()) * 180.0 / std::numbers::pi;
-        if (angle <= -90.0)
-            angle += 180.0;
-        if (angle > 90.0)
-            angle -= 180.0;
+        if (angle <= -90.0) angle += 180.0;
+        if (angle > 90.0) angle -= 180.0;
 
         values[0] = 2.0 * std::sqrt(std::max(lambda[1], 0.0) + cell);
         values[1] = 2.0 * std::sqrt(std::max(lambda[0], 0.0) + cell);

@@ -14,13 +14,13 @@ namespace marea {
 
 template <int Dim> class Ellipse : public TabulatedFunctionObject<Dim> {
 public:
-    static constexpr const char *typeName = "ellipse";
+    static constexpr const char* typeName = "ellipse";
 
     // Stops with an InputError in 3D.
-    Ellipse(const FunctionObjectSettings &settings, const std::vector<Region> &regions);
+    Ellipse(const FunctionObjectSettings& settings, const std::vector<Region>& regions);
 
 private:
-    void sample(const ParticleSet<Dim> &particles, std::vector<double> &values) override;
+    void sample(const ParticleSet<Dim>& particles, std::vector<double>& values) override;
 
     FluidSelection selection_;
 };

@@ -7,8 +7,7 @@
 namespace marea {
 
 template <int Dim>
-FieldStatistics<Dim>::FieldStatistics(const FunctionObjectSettings &settings,
-                                      const std::vector<Region> &regions)
+FieldStatistics<Dim>::FieldStatistics(const FunctionObjectSettings& settings, const std::vector<Region>& regions)
     : TabulatedFunctionObject<Dim>(settings, {"region"}), selection_(settings.dict, regions)
 {
     this->describe("region", selection_.describe());
@@ -22,16 +21,14 @@ FieldStatistics<Dim>::FieldStatistics(const FunctionObjectSettings &settings,
     this->addColumn("count", "-");
 }
 
-template <int Dim>
-void FieldStatistics<Dim>::sample(const ParticleSet<Dim> &particles, std::vector<double> &values)
+template <int Dim> void FieldStatistics<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
 {
     constexpr double inf = std::numeric_limits<double>::infinity();
     double mass = 0.0, kinetic = 0.0, maxSpeed2 = 0.0;
     double minRho = inf, maxRho = -inf, minP = inf, maxP = -inf;
     long long count = 0;
     for (std::size_t i = 0; i < particles.fluidCount; ++i) {
-        if (!selection_.contains(particles, i))
-            continue;
+        if (!selection_.contains(particles, i)) continue;
         const double speed2 = particles.velocity[i].squaredNorm();
         mass += particles.mass[i];
         kinetic += 0.5 * particles.mass[i] * speed2;
@@ -45,8 +42,7 @@ void FieldStatistics<Dim>::sample(const ParticleSet<Dim> &particles, std::vector
     values[0] = mass;
     values[1] = kinetic;
     values[7] = static_cast<double>(count);
-    if (count == 0)
-        return; // bounds of nothing stay NaN
+    if (count == 0) return; // bounds of nothing stay NaN
     values[2] = std::sqrt(maxSpeed2);
     values[3] = minRho;
     values[4] = maxRho;

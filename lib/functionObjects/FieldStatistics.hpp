@@ -9,12 +9,12 @@ namespace marea {
 
 template <int Dim> class FieldStatistics : public TabulatedFunctionObject<Dim> {
 public:
-    static constexpr const char *typeName = "fieldStatistics";
+    static constexpr const char* typeName = "fieldStatistics";
 
-    FieldStatistics(const FunctionObjectSettings &settings, const std::vector<Region> &regions);
+    FieldStatistics(const FunctionObjectSettings& settings, const std::vector<Region>& regions);
 
 private:
-    void sample(const ParticleSet<Dim> &particles, std::vector<double> &values) override;
+    void sample(const ParticleSet<Dim>& particles, std::vector<double>& values) override;
 
     FluidSelection selection_;
 };

@@ -22,27 +22,24 @@ template <template <int> class... Types> struct FunctionObjectList {
     static std::vector<std::string> names() { return {Types<2>::typeName...}; }
 
     template <int Dim>
-    static std::unique_ptr<FunctionObject<Dim>> make(const FunctionObjectSettings &settings,
-                                                     const std::vector<Region> &regions)
+    static std::unique_ptr<FunctionObject<Dim>> make(const FunctionObjectSettings& settings,
+                                                     const std::vector<Region>& regions)
     {
         std::unique_ptr<FunctionObject<Dim>> made;
-        ((settings.type == Types<Dim>::typeName
-              ? void(made = std::make_unique<Types<Dim>>(settings, regions))
-              : void()),
+        ((settings.type == Types<Dim>::typeName ? void(made = std::make_unique<Types<Dim>>(settings, regions))
+                                                : void()),
          ...);
         return made;
     }
 };
 
-using RegisteredFunctionObjects =
-    FunctionObjectList<SurgeFront, ColumnHeight, Ellipse, FieldStatistics, Probes>;
+using RegisteredFunctionObjects = FunctionObjectList<SurgeFront, ColumnHeight, Ellipse, FieldStatistics, Probes>;
 
-void checkName(const FunctionObjectSettings &settings)
+void checkName(const FunctionObjectSettings& settings)
 {
     // The name becomes a folder and a file name under postProcessing/.
-    const std::string &name = settings.name;
-    const bool ok = !name.empty() && name != "." && name != ".." &&
-                    name.find_first_of("/\\") == std::string::npos;
+    const std::string& name = settings.name;
+    const bool ok = !name.empty() && name != "." && name != ".." && name.find_first_of("/\\") == std::string::npos;
     if (!ok)
         throw InputError(settings.dict.file(), settings.dict.line(), settings.dict.path(),
                          fmt::format("'{}' cannot name a folder of postProcessing/", name),
@@ -58,45 +55,41 @@ std::vector<std::string> functionObjectTypes()
 
 std::string postProcessingTimeName(double startTime)
 {
-    if (!std::isfinite(startTime))
-        throw std::invalid_argument("postProcessingTimeName: the start time is not finite");
-    if (startTime == 0.0)
-        return "0";
+    if (!std::isfinite(startTime)) throw std::invalid_argument("postProcessingTimeName: the start time is not finite");
+    if (startTime == 0.0) return "0";
     // From OpenFOAM's default timePrecision up, so the name is the time directory's name
     // ("100", not the shorter "1e+02") and still reads back exactly when 6 digits do not.
     for (int precision = 6;; ++precision) {
         const std::string text = fmt::format("{:.{}g}", startTime, precision);
         double back = 0.0;
         std::from_chars(text.data(), text.data() + text.size(), back);
-        if (back == startTime || precision >= 17)
-            return text;
+        if (back == startTime || precision >= 17) return text;
     }
 }
 
 template <int Dim>
 std::vector<std::unique_ptr<FunctionObject<Dim>>>
-makeFunctionObjects(const std::vector<FunctionObjectSettings> &functions,
-                    const std::filesystem::path &caseDir, double startTime,
-                    const std::vector<Region> &regions)
+makeFunctionObjects(const std::vector<FunctionObjectSettings>& functions, const std::filesystem::path& caseDir,
+                    double startTime, const std::vector<Region>& regions)
 {
     std::vector<std::unique_ptr<FunctionObject<Dim>>> made;
-    for (const auto &settings : functions) {
+    for (const auto& settings : functions) {
         checkName(settings);
         // getChoice names the valid types and the nearest one, at the line of the type key.
         settings.dict.getChoice("type", functionObjectTypes());
         made.push_back(RegisteredFunctionObjects::make<Dim>(settings, regions));
     }
     const std::string timeName = postProcessingTimeName(startTime);
-    for (auto &functionObject : made)
+    for (auto& functionObject : made)
         functionObject->open(caseDir / "postProcessing" / functionObject->name() / timeName);
     return made;
 }
 
 template std::vector<std::unique_ptr<FunctionObject<2>>>
-makeFunctionObjects<2>(const std::vector<FunctionObjectSettings> &, const std::filesystem::path &,
-                       double, const std::vector<Region> &);
+makeFunctionObjects<2>(const std::vector<FunctionObjectSettings>&, const std::filesystem::path&, double,
+                       const std::vector<Region>&);
 template std::vector<std::unique_ptr<FunctionObject<3>>>
-makeFunctionObjects<3>(const std::vector<FunctionObjectSettings> &, const std::filesystem::path &,
-                       double, const std::vector<Region> &);
+makeFunctionObjects<3>(const std::vector<FunctionObjectSettings>&, const std::filesystem::path&, double,
+                       const std::vector<Region>&);
 
 } // namespace marea

@@ -3,8 +3,8 @@
 // validated before any output is created, each writing
 //   postProcessing/<name>/<startTimeName>/<name>.dat
 // A restart from a later time writes a new folder beside the first, as OpenFOAM does.
-#include "functionObjects/FunctionObject.hpp"
 #include "case/ControlDict.hpp"
+#include "functionObjects/FunctionObject.hpp"
 
 #include <filesystem>
 #include <memory>
@@ -18,9 +18,8 @@ namespace marea {
 // std::runtime_error when an output file cannot be created.
 template <int Dim>
 std::vector<std::unique_ptr<FunctionObject<Dim>>>
-makeFunctionObjects(const std::vector<FunctionObjectSettings> &functions,
-                    const std::filesystem::path &caseDir, double startTime,
-                    const std::vector<Region> &regions);
+makeFunctionObjects(const std::vector<FunctionObjectSettings>& functions, const std::filesystem::path& caseDir,
+                    double startTime, const std::vector<Region>& regions);
 
 // The types a controlDict may name.
 std::vector<std::string> functionObjectTypes();

@@ -12,15 +12,15 @@ namespace marea {
 
 template <int Dim> class Probes : public TabulatedFunctionObject<Dim> {
 public:
-    static constexpr const char *typeName = "probes";
+    static constexpr const char* typeName = "probes";
 
-    Probes(const FunctionObjectSettings &settings, const std::vector<Region> &regions);
+    Probes(const FunctionObjectSettings& settings, const std::vector<Region>& regions);
 
-    const std::vector<Vector<Dim>> &points() const { return points_; }
+    const std::vector<Vector<Dim>>& points() const { return points_; }
 
 private:
     enum class Field { p, U, rho, T };
-    void sample(const ParticleSet<Dim> &particles, std::vector<double> &values) override;
+    void sample(const ParticleSet<Dim>& particles, std::vector<double>& values) override;
 
     std::vector<Vector<Dim>> points_;
     std::vector<Field> fields_;

@@ -14,12 +14,12 @@ namespace marea {
 
 template <int Dim> class SurgeFront : public TabulatedFunctionObject<Dim> {
 public:
-    static constexpr const char *typeName = "surgeFront";
+    static constexpr const char* typeName = "surgeFront";
 
-    SurgeFront(const FunctionObjectSettings &settings, const std::vector<Region> &regions);
+    SurgeFront(const FunctionObjectSettings& settings, const std::vector<Region>& regions);
 
 private:
-    void sample(const ParticleSet<Dim> &particles, std::vector<double> &values) override;
+    void sample(const ParticleSet<Dim>& particles, std::vector<double>& values) override;
 
     Vector<Dim> direction_;
     Vector<Dim> origin_;

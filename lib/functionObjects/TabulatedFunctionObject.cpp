@@ -8,20 +8,19 @@
 namespace marea {
 
 template <int Dim>
-TabulatedFunctionObject<Dim>::TabulatedFunctionObject(const FunctionObjectSettings &settings,
-                                                      const std::vector<std::string> &ownKeys)
+TabulatedFunctionObject<Dim>::TabulatedFunctionObject(const FunctionObjectSettings& settings,
+                                                      const std::vector<std::string>& ownKeys)
     : FunctionObject<Dim>(settings.name), type_(settings.type)
 {
     std::vector<std::string> keys{"type", "writeInterval"};
     keys.insert(keys.end(), ownKeys.begin(), ownKeys.end());
     settings.dict.allowOnly(keys);
     writeInterval_ = settings.dict.getNumber("writeInterval", 0.0, Range::nonNegative());
-    describe("writeInterval", writeInterval_ > 0.0 ? fmt::format("{:g} s", writeInterval_)
-                                                   : std::string("0 (every time step)"));
+    describe("writeInterval",
+             writeInterval_ > 0.0 ? fmt::format("{:g} s", writeInterval_) : std::string("0 (every time step)"));
 }
 
-template <int Dim>
-void TabulatedFunctionObject<Dim>::describe(const std::string &key, const std::string &value)
+template <int Dim> void TabulatedFunctionObject<Dim>::describe(const std::string& key, const std::string& value)
 {
     settings_.emplace_back(key, value);
 }
@@ -31,20 +30,17 @@ template <int Dim> void TabulatedFunctionObject<Dim>::addColumn(std::string name
     columns_.push_back({std::move(name), std::move(unit)});
 }
 
-template <int Dim> void TabulatedFunctionObject<Dim>::open(const std::filesystem::path &directory)
+template <int Dim> void TabulatedFunctionObject<Dim>::open(const std::filesystem::path& directory)
 {
     file_ = DatFile(directory / (this->name() + ".dat"));
     file_.writeLine(fmt::format("# Function object: {}", this->name()));
     file_.writeLine(fmt::format("# Type: {}", type_));
-    for (const auto &[key, value] : settings_)
-        file_.writeLine(fmt::format("# {}: {}", key, value));
+    for (const auto& [key, value] : settings_) file_.writeLine(fmt::format("# {}: {}", key, value));
     file_.writeLine("# Column 1: time [s]");
     for (std::size_t c = 0; c < columns_.size(); ++c)
-        file_.writeLine(
-            fmt::format("# Column {}: {} [{}]", c + 2, columns_[c].name, columns_[c].unit));
+        file_.writeLine(fmt::format("# Column {}: {} [{}]", c + 2, columns_[c].name, columns_[c].unit));
     std::string names = "# time";
-    for (const auto &column : columns_)
-        names += "\t" + column.name;
+    for (const auto& column : columns_) names += "\t" + column.name;
     file_.writeLine(names);
     values_.assign(columns_.size(), std::nan(""));
 }
@@ -55,9 +51,7 @@ template <int Dim> bool TabulatedFunctionObject<Dim>::due(double time)
     // restarted run continues the same sequence of times.
     const double tolerance = 1e-9 * writeInterval_;
     const long long index =
-        writeInterval_ > 0.0
-            ? static_cast<long long>(std::floor((time + tolerance) / writeInterval_))
-            : 0;
+        writeInterval_ > 0.0 ? static_cast<long long>(std::floor((time + tolerance) / writeInterval_)) : 0;
     if (!started_ || writeInterval_ <= 0.0 || index > intervalIndex_) {
         started_ = true;
         intervalIndex_ = index;
@@ -67,18 +61,15 @@ template <int Dim> bool TabulatedFunctionObject<Dim>::due(double time)
 }
 
 template <int Dim>
-void TabulatedFunctionObject<Dim>::execute(const ParticleSet<Dim> &particles, double time,
-                                           long long /*step*/)
+void TabulatedFunctionObject<Dim>::execute(const ParticleSet<Dim>& particles, double time, long long /*step*/)
 {
-    if (!file_.isOpen() || !due(time))
-        return;
+    if (!file_.isOpen() || !due(time)) return;
     values_.assign(columns_.size(), std::nan(""));
     sample(particles, values_);
     line_.clear();
     auto out = std::back_inserter(line_);
     fmt::format_to(out, "{:.10g}", time);
-    for (const double v : values_)
-        fmt::format_to(out, "\t{:.10g}", v);
+    for (const double v : values_) fmt::format_to(out, "\t{:.10g}", v);
     file_.writeLine(line_);
 }
 
@@ -87,22 +78,21 @@ template <int Dim> void TabulatedFunctionObject<Dim>::finish()
     file_.close();
 }
 
-template <int Dim> std::string formatVector(const Vector<Dim> &v)
+template <int Dim> std::string formatVector(const Vector<Dim>& v)
 {
     std::string out = "(";
-    for (int d = 0; d < Dim; ++d)
-        out += fmt::format("{}{:g}", d ? " " : "", v[d]);
+    for (int d = 0; d < Dim; ++d) out += fmt::format("{}{:g}", d ? " " : "", v[d]);
     return out + ")";
 }
 
-std::string perDepth(int dim, const std::string &unit)
+std::string perDepth(int dim, const std::string& unit)
 {
     return dim == 2 ? unit + "/m" : unit;
 }
 
 template class TabulatedFunctionObject<2>;
 template class TabulatedFunctionObject<3>;
-template std::string formatVector<2>(const Vector<2> &);
-template std::string formatVector<3>(const Vector<3> &);
+template std::string formatVector<2>(const Vector<2>&);
+template std::string formatVector<3>(const Vector<3>&);
 
 } // namespace marea

@@ -5,8 +5,7 @@
 
 namespace marea {
 
-AnalyticShape::AnalyticShape(const RegionSettings& region, int dimension)
-    : shape_(region.shape), dimension_(dimension)
+AnalyticShape::AnalyticShape(const RegionSettings& region, int dimension) : shape_(region.shape), dimension_(dimension)
 {
     switch (shape_) {
     case RegionShape::box:
@@ -38,8 +37,7 @@ AnalyticShape::AnalyticShape(const RegionSettings& region, int dimension)
             }
         }
         break;
-    case RegionShape::group:
-        throw std::logic_error("AnalyticShape: a physical group is not a built-in shape");
+    case RegionShape::group: throw std::logic_error("AnalyticShape: a physical group is not a built-in shape");
     }
 }
 
@@ -55,10 +53,8 @@ bool AnalyticShape::contains(const Point& p) const
         const Point r = p - centre_;
         return dot(r, r) < radius_ * radius_;
     }
-    case RegionShape::polygon:
-        return insideEdges(edges_, p[0], p[1]);
-    case RegionShape::group:
-        break;
+    case RegionShape::polygon: return insideEdges(edges_, p[0], p[1]);
+    case RegionShape::group: break;
     }
     return false;
 }

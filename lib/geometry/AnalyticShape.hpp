@@ -1,8 +1,8 @@
 #pragma once
 // Exact inside tests for the built-in shapes. They are the fast path of the lattice fill:
 // a million gmsh isInside calls take tens of seconds, these take milliseconds.
-#include "geometry/Point.hpp"
 #include "case/ParticleDict.hpp"
+#include "geometry/Point.hpp"
 
 #include <array>
 #include <vector>
@@ -33,6 +33,5 @@ private:
     double radius_ = 0.0;
     std::vector<Edge2> edges_; // polygon
 };
-
 
 } // namespace marea

@@ -12,11 +12,10 @@ std::vector<int> addBuiltInShape(const RegionSettings& region, int dimension)
     int tag = -1;
     switch (region.shape) {
     case RegionShape::box:
-        tag = dimension == 2
-                  ? occ::addRectangle(region.min[0], region.min[1], 0, region.max[0] - region.min[0],
-                                      region.max[1] - region.min[1])
-                  : occ::addBox(region.min[0], region.min[1], region.min[2], region.max[0] - region.min[0],
-                                region.max[1] - region.min[1], region.max[2] - region.min[2]);
+        tag = dimension == 2 ? occ::addRectangle(region.min[0], region.min[1], 0, region.max[0] - region.min[0],
+                                                 region.max[1] - region.min[1])
+                             : occ::addBox(region.min[0], region.min[1], region.min[2], region.max[0] - region.min[0],
+                                           region.max[1] - region.min[1], region.max[2] - region.min[2]);
         break;
     case RegionShape::circle:
         tag = occ::addDisk(region.centre[0], region.centre[1], 0, region.radius, region.radius);
@@ -32,8 +31,7 @@ std::vector<int> addBuiltInShape(const RegionSettings& region, int dimension)
         tag = occ::addPlaneSurface({occ::addCurveLoop(lines)});
         break;
     }
-    case RegionShape::group:
-        break;
+    case RegionShape::group: break;
     }
     occ::synchronize();
     return {tag};
@@ -47,8 +45,7 @@ const char* groupWord(int dim)
 }
 } // namespace
 
-std::vector<int> physicalGroupEntities(const ParticleSettings& settings, const RegionSettings& region,
-                                       int entityDim)
+std::vector<int> physicalGroupEntities(const ParticleSettings& settings, const RegionSettings& region, int entityDim)
 {
     gmsh::vectorpair groups;
     gmsh::model::getPhysicalGroups(groups);
@@ -68,18 +65,15 @@ std::vector<int> physicalGroupEntities(const ParticleSettings& settings, const R
         return tags;
     }
     const std::string wanted = groupWord(entityDim);
-    const std::string use = fmt::format("a {} region needs a 'Physical {}' of system/{}",
-                                        region.kind == ParticleKind::fluid ? "fluid" : "wall", wanted,
-                                        settings.geometryName);
+    const std::string use =
+        fmt::format("a {} region needs a 'Physical {}' of system/{}",
+                    region.kind == ParticleKind::fluid ? "fluid" : "wall", wanted, settings.geometryName);
     if (otherDim >= 0)
-        settings.failRegion(region, fmt::format("group '{}' is a Physical {}: {}", region.group,
-                                                groupWord(otherDim), use));
-    settings.failRegion(region,
-                        fmt::format("system/{} has no Physical {} named '{}'", settings.geometryName,
-                                    wanted, region.group),
-                        sameDim.empty() ? use
-                                        : fmt::format("its Physical {} groups are: {}", wanted,
-                                                      fmt::join(sameDim, ", ")));
+        settings.failRegion(region,
+                            fmt::format("group '{}' is a Physical {}: {}", region.group, groupWord(otherDim), use));
+    settings.failRegion(
+        region, fmt::format("system/{} has no Physical {} named '{}'", settings.geometryName, wanted, region.group),
+        sameDim.empty() ? use : fmt::format("its Physical {} groups are: {}", wanted, fmt::join(sameDim, ", ")));
 }
 
 } // namespace marea

@@ -13,7 +13,6 @@ std::vector<int> addBuiltInShape(const RegionSettings& region, int dimension);
 
 // Tags of the entities of dimension entityDim in the physical group region.group of the
 // current model; an unknown name or a group of another dimension is an InputError.
-std::vector<int> physicalGroupEntities(const ParticleSettings& settings, const RegionSettings& region,
-                                       int entityDim);
+std::vector<int> physicalGroupEntities(const ParticleSettings& settings, const RegionSettings& region, int entityDim);
 
 } // namespace marea

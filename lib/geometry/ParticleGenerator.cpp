@@ -81,8 +81,7 @@ std::vector<int> allSurfaces()
     return tags;
 }
 
-RegionParticles fluidParticles(const ParticleSettings& s, const RegionSettings& r,
-                               const GmshModels* gmshModels)
+RegionParticles fluidParticles(const ParticleSettings& s, const RegionSettings& r, const GmshModels* gmshModels)
 {
     const int dim = s.dimension;
     if (r.placement == FluidPlacement::lattice) {
@@ -104,8 +103,7 @@ RegionParticles fluidParticles(const ParticleSettings& s, const RegionSettings& 
     return out;
 }
 
-RegionParticles wallParticles(const ParticleSettings& s, const RegionSettings& r,
-                              const GmshModels* gmshModels)
+RegionParticles wallParticles(const ParticleSettings& s, const RegionSettings& r, const GmshModels* gmshModels)
 {
     if (r.shape == RegionShape::box) {
         WallPoints walls = r.wallPlacement == WallPlacement::lattice ? boxLatticeWalls(r, s.dimension, s.dx)
@@ -131,18 +129,16 @@ RegionParticles wallParticles(const ParticleSettings& s, const RegionSettings& r
         curves = boundaryCurves(surfaces);
     }
     const SurfaceOutline outline(surfaces, s.dx / 16.0);
-    WallPoints walls = curveWalls(curves, s.dx, r.layers, r.wallPlacement,
-                                  [&](const Point& p) { return outline.contains(p); }, noSide);
+    WallPoints walls = curveWalls(
+        curves, s.dx, r.layers, r.wallPlacement, [&](const Point& p) { return outline.contains(p); }, noSide);
     if (r.shape != RegionShape::group) gmshModels->dropScratch();
     return {std::move(walls.position), std::move(walls.normal)};
 }
 
-RegionParticles regionParticles(const ParticleSettings& s, const RegionSettings& r,
-                                const GmshModels* gmshModels)
+RegionParticles regionParticles(const ParticleSettings& s, const RegionSettings& r, const GmshModels* gmshModels)
 {
     try {
-        return r.kind == ParticleKind::fluid ? fluidParticles(s, r, gmshModels)
-                                             : wallParticles(s, r, gmshModels);
+        return r.kind == ParticleKind::fluid ? fluidParticles(s, r, gmshModels) : wallParticles(s, r, gmshModels);
     } catch (const std::string& message) {
         // gmsh reports its failures as a thrown std::string.
         s.failRegion(r, "gmsh failed: " + message,
@@ -151,8 +147,8 @@ RegionParticles regionParticles(const ParticleSettings& s, const RegionSettings&
     }
 }
 
-void append(GeneratedParticles& out, const RegionParticles& particles, std::int32_t regionIndex,
-            ParticleKind kind, double mass)
+void append(GeneratedParticles& out, const RegionParticles& particles, std::int32_t regionIndex, ParticleKind kind,
+            double mass)
 {
     const auto dim = static_cast<std::size_t>(out.dimension);
     for (std::size_t i = 0; i < particles.position.size(); ++i) {
@@ -168,8 +164,7 @@ void append(GeneratedParticles& out, const RegionParticles& particles, std::int3
 }
 
 // Keeps the particles for which keep(i) holds, in order, and numbers the ids again.
-template <class Keep>
-void keepParticles(GeneratedParticles& out, Keep&& keep)
+template <class Keep> void keepParticles(GeneratedParticles& out, Keep&& keep)
 {
     const auto dim = static_cast<std::size_t>(out.dimension);
     std::size_t kept = 0;
@@ -339,7 +334,7 @@ GeneratedParticles generateParticles(const ParticleSettings& s, double rho0)
         for (std::size_t i = 0; i < s.regions.size(); ++i) {
             const RegionSettings& r = s.regions[i];
             if (r.kind != kind) continue;
-            // Seed eq. 34, m = rho dx^d; a wall particle stands for its share dp (dp^2 in
+            // eq. 34 of the paper, m = rho dx^d; a wall particle stands for its share dp (dp^2 in
             // 3-D) of the wall times one fluid spacing.
             const bool onLattice = kind == ParticleKind::fluid || r.wallPlacement == WallPlacement::lattice;
             const double mass = onLattice ? r.rho.value_or(rho0) * std::pow(s.dx, s.dimension)
@@ -357,8 +352,7 @@ GeneratedParticles generateParticles(const ParticleSettings& s, double rho0)
     return out;
 }
 
-GeneratedParticles generateParticles(const ParticleSettings& settings,
-                                     const std::filesystem::path& caseDir)
+GeneratedParticles generateParticles(const ParticleSettings& settings, const std::filesystem::path& caseDir)
 {
     return generateParticles(settings, readReferenceDensity(caseDir));
 }

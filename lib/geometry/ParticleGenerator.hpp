@@ -15,8 +15,7 @@ using GeneratedParticles = ParticleFileData;
 // rho0: density of the regions that give no rho, and of the walls.
 GeneratedParticles generateParticles(const ParticleSettings& settings, double rho0);
 // Reads rho0 from caseDir/constant/physicalProperties.
-GeneratedParticles generateParticles(const ParticleSettings& settings,
-                                     const std::filesystem::path& caseDir);
+GeneratedParticles generateParticles(const ParticleSettings& settings, const std::filesystem::path& caseDir);
 
 // Particles per region, indexed like regionNames.
 std::vector<std::size_t> regionCounts(const ParticleFileData& particles);

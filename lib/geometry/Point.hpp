@@ -8,11 +8,26 @@ namespace marea {
 
 using Point = std::array<double, 3>;
 
-inline Point operator+(const Point& a, const Point& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-inline Point operator-(const Point& a, const Point& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline Point operator*(double s, const Point& a) { return {s * a[0], s * a[1], s * a[2]}; }
-inline double dot(const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline double norm(const Point& a) { return std::sqrt(dot(a, a)); }
+inline Point operator+(const Point& a, const Point& b)
+{
+    return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+inline Point operator-(const Point& a, const Point& b)
+{
+    return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+inline Point operator*(double s, const Point& a)
+{
+    return {s * a[0], s * a[1], s * a[2]};
+}
+inline double dot(const Point& a, const Point& b)
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+inline double norm(const Point& a)
+{
+    return std::sqrt(dot(a, a));
+}
 
 // Axis-aligned bounds of a set of points or of a shape.
 struct Bounds {

@@ -91,16 +91,15 @@ WallPoints boxLatticeWalls(const RegionSettings& region, int dimension, double d
                 if (!outside) continue;
                 const Point towardBox = nearest - p;
                 out.position.push_back(p);
-                const double length = std::sqrt(towardBox[0] * towardBox[0] + towardBox[1] * towardBox[1] +
-                                                towardBox[2] * towardBox[2]);
+                const double length =
+                    std::sqrt(towardBox[0] * towardBox[0] + towardBox[1] * towardBox[1] + towardBox[2] * towardBox[2]);
                 out.normal.push_back((1.0 / length) * towardBox);
             }
     return out;
 }
 
 WallPoints curveWalls(const std::vector<int>& curveTags, double dx, int layers, WallPlacement placement,
-                      const std::function<bool(const Point&)>& fluidSide,
-                      const std::function<void(int curveTag)>& fail)
+                      const std::function<bool(const Point&)>& fluidSide, const std::function<void(int curveTag)>& fail)
 {
     const bool lattice = placement == WallPlacement::lattice;
     const double dp = lattice ? dx : 0.5 * dx;

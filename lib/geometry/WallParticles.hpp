@@ -1,8 +1,8 @@
 #pragma once
 // Wall particles (seed section 4): rows at spacing dp = dx/2 along the walls, each with a
 // unit normal into the fluid, plus `layers` rows behind the wall at k dx (k = 1..layers).
-#include "geometry/Point.hpp"
 #include "case/ParticleDict.hpp"
+#include "geometry/Point.hpp"
 
 #include <functional>
 #include <vector>

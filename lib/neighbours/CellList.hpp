@@ -20,11 +20,10 @@
 
 namespace marea {
 
-template <int Dim>
-class CellList {
+template <int Dim> class CellList {
 public:
-    CellList(const Vector<Dim>& lower, const Vector<Dim>& upper, double radius,
-             std::array<bool, Dim> periodic = {}, int cellsPerRadius = 1)
+    CellList(const Vector<Dim>& lower, const Vector<Dim>& upper, double radius, std::array<bool, Dim> periodic = {},
+             int cellsPerRadius = 1)
         : lower_(lower), periodic_(periodic), reach_(cellsPerRadius)
     {
         const double cellSize = radius / cellsPerRadius;
@@ -32,8 +31,9 @@ public:
         for (int d = 0; d < Dim; ++d) {
             const double extent = upper[d] - lower[d];
             // A periodic axis holds a whole number of cells, so the cells tile the period.
-            cells_[d] = periodic[d] ? static_cast<std::int64_t>(std::floor(extent / cellSize))
-                                    : std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(extent / cellSize)));
+            cells_[d] = periodic[d]
+                            ? static_cast<std::int64_t>(std::floor(extent / cellSize))
+                            : std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(extent / cellSize)));
             if (periodic[d] && cells_[d] < 2 * reach_ + 1)
                 throw std::invalid_argument("a periodic axis must be at least three kernel supports long");
             invCell_[d] = periodic[d] ? static_cast<double>(cells_[d]) / extent : 1.0 / cellSize;
@@ -58,8 +58,10 @@ public:
         for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
             const std::size_t i = static_cast<std::size_t>(ii);
             const auto c = cellIndex(x[i]);
-            if (c) cellOf_[i] = *c;
-            else firstOutside = std::min(firstOutside, i);
+            if (c)
+                cellOf_[i] = *c;
+            else
+                firstOutside = std::min(firstOutside, i);
         }
         if (firstOutside < n) return firstOutside;
         // Count into cellStart_[c], sum to the end of each cell, then place the particles
@@ -78,13 +80,12 @@ public:
 
     // Calls f(j, shift) for every particle j in the cells adjacent to point (its own
     // included); x_j + shift is the image of j next to the point (zero without periodicity).
-    template <class F>
-    void forEachCandidate(const Vector<Dim>& point, F&& f) const
+    template <class F> void forEachCandidate(const Vector<Dim>& point, F&& f) const
     {
         std::int64_t c[Dim];
         for (int d = 0; d < Dim; ++d)
-            c[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((point[d] - lower_[d]) * invCell_[d])), 0,
-                                            cells_[d] - 1);
+            c[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((point[d] - lower_[d]) * invCell_[d])),
+                                            0, cells_[d] - 1);
         if (anyPeriodic_) {
             forEachPeriodicCandidate(c, f);
             return;
@@ -97,11 +98,13 @@ public:
             const std::uint32_t end = cellStart_[static_cast<std::size_t>(rowOffset + x1 + 1)];
             for (std::uint32_t k = begin; k < end; ++k) f(static_cast<std::size_t>(sorted_[k]), noShift);
         };
-        const std::int64_t y0 = std::max<std::int64_t>(c[1] - reach_, 0), y1 = std::min<std::int64_t>(c[1] + reach_, cells_[1] - 1);
+        const std::int64_t y0 = std::max<std::int64_t>(c[1] - reach_, 0),
+                           y1 = std::min<std::int64_t>(c[1] + reach_, cells_[1] - 1);
         if constexpr (Dim == 2) {
             for (std::int64_t y = y0; y <= y1; ++y) visitRow(y * cells_[0]);
         } else {
-            const std::int64_t z0 = std::max<std::int64_t>(c[2] - reach_, 0), z1 = std::min<std::int64_t>(c[2] + reach_, cells_[2] - 1);
+            const std::int64_t z0 = std::max<std::int64_t>(c[2] - reach_, 0),
+                               z1 = std::min<std::int64_t>(c[2] + reach_, cells_[2] - 1);
             for (std::int64_t z = z0; z <= z1; ++z)
                 for (std::int64_t y = y0; y <= y1; ++y) visitRow((z * cells_[1] + y) * cells_[0]);
         }
@@ -117,11 +120,20 @@ public:
         }
     }
 
-    bool periodic() const { return anyPeriodic_; }
+    bool periodic() const
+    {
+        return anyPeriodic_;
+    }
     // Particle indices in cell order, from the last build: the order that keeps neighbours
     // close in memory.
-    const std::vector<std::uint32_t>& sortedIndices() const { return sorted_; }
-    std::int64_t cellCount() const { return cellCount_; }
+    const std::vector<std::uint32_t>& sortedIndices() const
+    {
+        return sorted_;
+    }
+    std::int64_t cellCount() const
+    {
+        return cellCount_;
+    }
 
 private:
     // cellStart_[c] += cellStart_[c - 1] over the cells, on all threads: each sums its block,
@@ -148,8 +160,7 @@ private:
         }
     }
 
-    template <class F>
-    void forEachPeriodicCandidate(const std::int64_t (&c)[Dim], F& f) const
+    template <class F> void forEachPeriodicCandidate(const std::int64_t (&c)[Dim], F& f) const
     {
         std::array<int, Dim> offset;
         offset.fill(-reach_);

@@ -6,7 +6,7 @@
 
 namespace marea {
 
-// Tait (seed eq. 26, Monaghan 1994): P = B ((rho/rho0)^gamma - 1), B = c0^2 rho0 / gamma.
+// Tait (eq. 26 of the paper, Monaghan 1994): P = B ((rho/rho0)^gamma - 1), B = c0^2 rho0 / gamma.
 struct TaitEquation {
     double rho0, c0, gamma, background;
     double B() const { return c0 * c0 * rho0 / gamma; }
@@ -25,7 +25,7 @@ struct TaitEquation {
     }
 };
 
-// Morris, Fox & Zhu (1997) (seed eq. 25): P = c0^2 rho. Its pressure at rest, c0^2 rho0, acts
+// Morris, Fox & Zhu (1997) (eq. 25 of the paper): P = c0^2 rho. Its pressure at rest, c0^2 rho0, acts
 // as a background pressure; gauge pressures are measured from it.
 struct LinearEquation {
     double rho0, c0, background;

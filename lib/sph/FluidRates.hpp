@@ -5,9 +5,9 @@
 // the loop is compiled once per formulation with everything inlined; the optional terms
 // are switched by flags that do not change during the loop.
 //
-//   drho_i/dt = rho_i sum_j m_j/rho_j v_ij . grad_i W_ij  (+ density diffusion)   (seed eq. 21)
+//   drho_i/dt = rho_i sum_j m_j/rho_j v_ij . grad_i W_ij  (+ density diffusion)   (eq. 21 of the paper)
 //   dv_i/dt   = - sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2) grad_i W_ij + viscous + F   (eq. 24,
-//               sign as corrected in ARCHITECTURE.md), grad_i W_ij = W'(r) r_ij / r.
+//               with the minus sign the printed equation lacks), grad_i W_ij = W'(r) r_ij / r.
 // Wall particles enter the sums (virtual particles) and/or push with Monaghan's force.
 // With the transport velocity (sph/TransportVelocity.hpp) the loop also gathers the
 // background-pressure acceleration and the momentum term of A = rho v (v~ - v)^T.
@@ -107,7 +107,8 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
                     double difference = rho[j] - rhoi;
                     if (fourtakas) {
                         const double hydrostatic = model.rho0 * model.gravity.dot(-rij); // rho0 g . x_ji
-                        difference -= model.rho0 * (std::pow(1.0 + hydrostatic / model.eosB, 1.0 / model.eosGamma) - 1.0);
+                        difference -=
+                            model.rho0 * (std::pow(1.0 + hydrostatic / model.eosB, 1.0 / model.eosGamma) - 1.0);
                     }
                     diffusion -= 2.0 * difference * rDotGrad / (r2 + eta2) * volume[j];
                 }
@@ -119,7 +120,8 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
                 if (transport) {
                     const double volumes2 = Vi2 + volume[j] * volume[j];
                     tvf.addBackground(volumes2, gradW);
-                    if (fluidNeighbour) tvf.addStress(volumes2, rhoVi, correctioni, rho[j] * v[j], correction[j], gradW);
+                    if (fluidNeighbour)
+                        tvf.addStress(volumes2, rhoVi, correctioni, rho[j] * v[j], correction[j], gradW);
                 }
             }
             if (!fluidNeighbour && model.repulsiveWalls) {

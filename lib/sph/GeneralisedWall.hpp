@@ -20,9 +20,8 @@
 namespace marea {
 
 template <int Dim, class Kernel, class Eos>
-void updateGeneralisedWalls(ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel,
-                            const Eos& eos, const Vector<Dim>& gravity, double pressureFloor,
-                            std::vector<Vector<Dim>>& viscousVelocity)
+void updateGeneralisedWalls(ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel, const Eos& eos,
+                            const Vector<Dim>& gravity, double pressureFloor, std::vector<Vector<Dim>>& viscousVelocity)
 {
     const double radius2 = kernel.radius() * kernel.radius();
     const double restPressure = eos.pressure(eos.rho0);

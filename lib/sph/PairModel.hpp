@@ -16,13 +16,12 @@ namespace marea {
 // density difference between j and i, so that diffusion leaves a fluid at rest in balance.
 enum class DensityDiffusion { none, molteniColagrossi, fourtakas };
 
-template <int Dim>
-struct PairModel {
+template <int Dim> struct PairModel {
     ViscosityCoefficients viscosity;
     RepulsiveWallForce repulsive{0.0, 1.0, 1.0};
-    bool wallsInSums = true;     // virtual wall particles enter continuity and momentum
-    bool repulsiveWalls = true;  // Monaghan's repulsive force from wall particles
-    bool wallContinuity = true;  // wall density follows continuity (else set by the wall model)
+    bool wallsInSums = true;    // virtual wall particles enter continuity and momentum
+    bool repulsiveWalls = true; // Monaghan's repulsive force from wall particles
+    bool wallContinuity = true; // wall density follows continuity (else set by the wall model)
     double xsphEpsilon = 0.0;
     Vector<Dim> gravity = Vector<Dim>::Zero();
 
@@ -32,7 +31,7 @@ struct PairModel {
     double eosB = 1.0;
     double eosGamma = 1.0;
 
-    // Heat conduction (Cleary & Monaghan 1999; seed eq. 30, divided by r^2 + 0.01 h^2):
+    // Heat conduction (Cleary & Monaghan 1999; eq. 30 of the paper, divided by r^2 + 0.01 h^2):
     //   dT_i/dt = 1/Cv sum_j 4 m_j/(rho_i rho_j) k_i k_j/(k_i + k_j) (T_i - T_j) r_ij . grad_i W / (r^2 + eta^2)
     bool conduction = false;
     double conductionScale = 0.0; // 4 (k k/(k + k)) / Cv = 2 k / Cv for one fluid
@@ -48,15 +47,13 @@ struct PairModel {
 };
 
 // What the pair loop needs to know of each wall particle, indexed from the first wall one.
-template <int Dim>
-struct WallFields {
-    std::vector<Vector<Dim>> viscousVelocity; // its own, or the no-slip mirror of the generalised wall
-    std::vector<std::uint8_t> conducts;       // 1: fixed temperature, 0: adiabatic
+template <int Dim> struct WallFields {
+    std::vector<Vector<Dim>> viscousVelocity;  // its own, or the no-slip mirror of the generalised wall
+    std::vector<std::uint8_t> conducts;        // 1: fixed temperature, 0: adiabatic
     std::vector<double> conductionTemperature; // what conduction sees: its own, or the mirror about the wall
 };
 
-template <int Dim>
-struct RateFields {
+template <int Dim> struct RateFields {
     std::vector<Vector<Dim>> acceleration; // dv/dt, zero for walls
     std::vector<double> densityRate;       // drho/dt
     std::vector<Vector<Dim>> xsph;         // XSPH velocity correction (eq. 32), fluid only
@@ -64,9 +61,9 @@ struct RateFields {
     // With the transport velocity: -(p_b/m_i) sum_j (V_i^2 + V_j^2) grad_i W_ij (Adami et al.
     // 2013, eq. 13), fluid only; empty without it.
     std::vector<Vector<Dim>> backgroundAcceleration;
-    double maxAcceleration = 0.0;          // over fluid particles, for the force criterion
-    std::vector<double> pressureTerm;      // scratch of the pair loop: P/rho^2 per particle
-    std::vector<double> volume;            // and m/rho
+    double maxAcceleration = 0.0;     // over fluid particles, for the force criterion
+    std::vector<double> pressureTerm; // scratch of the pair loop: P/rho^2 per particle
+    std::vector<double> volume;       // and m/rho
 
     void resize(std::size_t n)
     {

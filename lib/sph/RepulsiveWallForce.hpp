@@ -1,5 +1,5 @@
 #pragma once
-// Monaghan's repulsive wall force (seed eqs. 35-37; Monaghan 2005, Rep. Prog. Phys. 68):
+// Monaghan's repulsive wall force (eqs. 35-37 of the paper; Monaghan 2005, Rep. Prog. Phys. 68):
 // B = Gamma(y) chi(x_t), along the wall normal, on fluid particles within 2h of a wall
 // particle. Gamma has the shape of the cubic spline's gradient; chi is a hat of width dp
 // along the wall, so the hats of neighbouring wall particles sum to one and a particle
@@ -9,7 +9,7 @@ namespace marea {
 struct RepulsiveWallForce {
     double strength; // coefficient * c0^2 (eq. 37: 0.02 c^2)
     double h;
-    double spacing;  // dp, the wall-particle spacing
+    double spacing; // dp, the wall-particle spacing
 
     // Acceleration magnitude on a fluid particle at normal distance y, tangential xt.
     double magnitude(double y, double xt) const

@@ -1,5 +1,5 @@
 #pragma once
-// Shepard density filter (zeroth-order kernel correction; seed section 2.6.3, applied every
+// Shepard density filter (zeroth-order kernel correction; section 2.6.3 of the paper, applied every
 // N steps): rho_i = sum_j m_j W_ij / sum_j (m_j/rho_j) W_ij over the particles around i, self
 // included: the kernel-weighted mean density. Wall particles take part when they carry a
 // density (virtual and generalised walls): left out, the filter would pull the density of
@@ -14,8 +14,8 @@
 namespace marea {
 
 template <int Dim, class Kernel>
-void applyShepardFilter(ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel,
-                        bool includeWalls, std::vector<double>& scratch)
+void applyShepardFilter(ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel, bool includeWalls,
+                        std::vector<double>& scratch)
 {
     const double radius2 = kernel.radius() * kernel.radius();
     const std::ptrdiff_t nFluid = static_cast<std::ptrdiff_t>(p.fluidCount);

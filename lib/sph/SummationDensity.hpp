@@ -1,5 +1,5 @@
 #pragma once
-// Density by summation (seed eq. 22): rho_i = sum_j m_j W_ij, self included, over the fluid
+// Density by summation (eq. 22 of the paper): rho_i = sum_j m_j W_ij, self included, over the fluid
 // and, when they take part in the sums, the wall particles. It conserves mass exactly and
 // has no drift, but it underestimates the density where the kernel support is cut (a free
 // surface), so it suits confined flows (the shear-driven cavity, Poiseuille, Couette).

@@ -1,6 +1,6 @@
 #pragma once
 // Viscous terms of the momentum equation, as a type chosen once per run.
-//  - Morris, Fox & Zhu (1997) laminar term (seed eq. 24, second part):
+//  - Morris, Fox & Zhu (1997) laminar term (eq. 24 of the paper, second part):
 //      sum_j m_j (mu_i + mu_j)/(rho_i rho_j) (r_ij . gradW)/(r_ij^2 + 0.01 h^2) v_ij
 //  - Monaghan (1992) artificial viscosity Pi_ij (alpha, beta), on approaching pairs only.
 // Both are antisymmetric in the pair, so they conserve momentum exactly.
@@ -16,11 +16,10 @@ struct ViscosityCoefficients {
     double beta = 0.0;
     double c0 = 0.0;
     double h = 0.0;
-    double eta2 = 0.0;  // 0.01 h^2
+    double eta2 = 0.0; // 0.01 h^2
 };
 
-template <bool Laminar, bool Artificial>
-struct Viscosity {
+template <bool Laminar, bool Artificial> struct Viscosity {
     static constexpr bool laminar = Laminar;
     static constexpr bool artificial = Artificial;
 
@@ -49,9 +48,8 @@ struct Viscosity {
 
     // Acceleration on i from j (the two terms together), for tests and simple callers.
     template <int Dim>
-    static Vector<Dim> term(const ViscosityCoefficients& c, double mj, double rhoi, double rhoj,
-                            const Vector<Dim>& rij, double r2, const Vector<Dim>& vij,
-                            const Vector<Dim>& gradW)
+    static Vector<Dim> term(const ViscosityCoefficients& c, double mj, double rhoi, double rhoj, const Vector<Dim>& rij,
+                            double r2, const Vector<Dim>& vij, const Vector<Dim>& gradW)
     {
         return laminarFactor(c, mj, rhoi, rhoj, rij.dot(gradW), r2) * vij -
                (mj * pi(c, rhoi, rhoj, vij.dot(rij), r2)) * gradW;

@@ -27,12 +27,15 @@ std::optional<ControlSettings> ControlDictWatcher::poll(double clockSeconds, std
         ControlSettings settings = readControlDict(caseDir_, overrides_);
         fmt::print(log, "    system/controlDict changed: read again (endTime {}, writeInterval {}, stopAt {})\n",
                    settings.endTime, settings.writeInterval,
-                   settings.stopAt == StopAt::endTime ? "endTime"
-                   : settings.stopAt == StopAt::writeNow ? "writeNow" : "noWriteNow");
+                   settings.stopAt == StopAt::endTime    ? "endTime"
+                   : settings.stopAt == StopAt::writeNow ? "writeNow"
+                                                         : "noWriteNow");
         return settings;
     } catch (const InputError& e) {
-        fmt::print(log, "    system/controlDict changed but has an error; the run goes on with the settings it had:\n"
-                        "    {}\n", e.what());
+        fmt::print(log,
+                   "    system/controlDict changed but has an error; the run goes on with the settings it had:\n"
+                   "    {}\n",
+                   e.what());
         return std::nullopt;
     }
 }

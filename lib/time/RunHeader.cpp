@@ -45,8 +45,7 @@ const char* wallName(WallModel w)
 
 } // namespace
 
-template <int Dim>
-void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet<Dim>& particles)
+template <int Dim> void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet<Dim>& particles)
 {
     const auto& p = particles;
     const auto& s = setup.schemes;
@@ -59,9 +58,10 @@ void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet
                setup.physics.eos == EquationOfStateType::tait ? "Tait" : "linear (Morris)");
     fmt::print(log, "Formulation : kernel {}, {} density{}, viscosity {}, walls: {}{}\n", s.kernel,
                s.densityEquation == DensityEquation::summation ? "summation" : "continuity",
-               s.densityFilter == DensityFilter::none ? std::string()
-               : fmt::format(" + {} filter every {} steps", s.densityFilter == DensityFilter::mls ? "MLS" : "Shepard",
-                             s.filterEvery),
+               s.densityFilter == DensityFilter::none
+                   ? std::string()
+                   : fmt::format(" + {} filter every {} steps",
+                                 s.densityFilter == DensityFilter::mls ? "MLS" : "Shepard", s.filterEvery),
                viscosityName(s.viscosity), wallName(s.walls),
                s.xsphEpsilon > 0.0 ? fmt::format(", XSPH epsilon {}", s.xsphEpsilon) : "");
     if (s.diffusion != DiffusionModel::none)

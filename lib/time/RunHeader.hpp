@@ -8,7 +8,6 @@
 
 namespace marea {
 
-template <int Dim>
-void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet<Dim>& particles);
+template <int Dim> void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet<Dim>& particles);
 
 } // namespace marea

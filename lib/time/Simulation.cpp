@@ -1,7 +1,7 @@
 #include "time/Simulation.hpp"
 
-#include "functionObjects/FunctionObjects.hpp"
 #include "formats/TimeName.hpp"
+#include "functionObjects/FunctionObjects.hpp"
 #include "particles/ParticleSetIO.hpp"
 #include "sph/FluidRates.hpp"
 #include "sph/GeneralisedWall.hpp"
@@ -10,8 +10,8 @@
 #include "sph/ShepardFilter.hpp"
 #include "sph/SummationDensity.hpp"
 #include "time/ControlDictWatcher.hpp"
-#include "time/RunHeader.hpp"
 #include "time/RunError.hpp"
+#include "time/RunHeader.hpp"
 #include "time/StopSignals.hpp"
 #include "time/WriteSchedule.hpp"
 
@@ -21,8 +21,8 @@
 #include <omp.h>
 
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <ostream>
 
 namespace marea {
@@ -64,17 +64,16 @@ std::vector<std::uint8_t> conductingWalls(const ParticleSet<Dim>& p, const std::
     return conducts;
 }
 
-template <int Dim>
-std::array<bool, Dim> periodicAxes(const DomainBounds& domain)
+template <int Dim> std::array<bool, Dim> periodicAxes(const DomainBounds& domain)
 {
     std::array<bool, Dim> out{};
     for (int d = 0; d < Dim; ++d)
-        out[static_cast<std::size_t>(d)] = static_cast<std::size_t>(d) < domain.periodic.size() && domain.periodic[static_cast<std::size_t>(d)];
+        out[static_cast<std::size_t>(d)] =
+            static_cast<std::size_t>(d) < domain.periodic.size() && domain.periodic[static_cast<std::size_t>(d)];
     return out;
 }
 
-template <int Dim>
-Vector<Dim> toVector(const std::vector<double>& v)
+template <int Dim> Vector<Dim> toVector(const std::vector<double>& v)
 {
     Vector<Dim> out;
     for (int d = 0; d < Dim; ++d) out[d] = v[static_cast<std::size_t>(d)];
@@ -131,8 +130,11 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
     if (model_.conduction) {
         model_.conductionScale = 2.0 * *phys.k / *phys.Cv;
     }
-    stepInputs_ = {setup.control.maxCo, h, phys.c0,
-                   s.viscosity == ViscosityModel::morris || s.viscosity == ViscosityModel::morrisArtificial ? phys.nu : 0.0,
+    stepInputs_ = {setup.control.maxCo,
+                   h,
+                   phys.c0,
+                   s.viscosity == ViscosityModel::morris || s.viscosity == ViscosityModel::morrisArtificial ? phys.nu
+                                                                                                            : 0.0,
                    setup.control.maxDeltaT,
                    model_.conduction ? *phys.k / (phys.rho0 * *phys.Cv) : 0.0};
     rates_.resize(particles_.size());
@@ -140,16 +142,16 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
                                   particles_.velocity.end());
     walls_.conducts = conductingWalls(particles_, setup.T);
     if (!particles_.temperature.empty()) // the walls' own temperatures; mirrored each evaluation if chosen
-        walls_.conductionTemperature.assign(
-            particles_.temperature.begin() + static_cast<std::ptrdiff_t>(particles_.fluidCount), particles_.temperature.end());
+        walls_.conductionTemperature.assign(particles_.temperature.begin() +
+                                                static_cast<std::ptrdiff_t>(particles_.fluidCount),
+                                            particles_.temperature.end());
     if (freshStart && model_.wallContinuity && model_.wallsInSums) initialiseWallDensity();
     updatePressure();
     // Validated (and their files opened) only once everything else is known to be good.
     functions_ = makeFunctionObjects<Dim>(setup.control.functions, setup.caseDir, startTime, particles_.regions);
 }
 
-template <int Dim>
-void Simulation<Dim>::updatePressure()
+template <int Dim> void Simulation<Dim>::updatePressure()
 {
     std::visit(
         [&](const auto& e) {
@@ -164,8 +166,7 @@ void Simulation<Dim>::updatePressure()
 
 // Wall particles start with the pressure the fluid next to them has, extrapolated along
 // gravity (Adami, Hu & Adams 2012), so a hydrostatic start begins in balance.
-template <int Dim>
-void Simulation<Dim>::initialiseWallDensity()
+template <int Dim> void Simulation<Dim>::initialiseWallDensity()
 {
     auto& p = particles_;
     buildCells();
@@ -183,7 +184,8 @@ void Simulation<Dim>::initialiseWallDensity()
                     if (r2 >= radius2) return;
                     const double w = kernel.value(std::sqrt(r2));
                     weight += w;
-                    pressure += (eos.pressure(p.density[j]) - restPressure + p.density[j] * model_.gravity.dot(rwf)) * w;
+                    pressure +=
+                        (eos.pressure(p.density[j]) - restPressure + p.density[j] * model_.gravity.dot(rwf)) * w;
                 });
                 const double gauge = weight > 0.0 ? std::max(pressure / weight, 0.0) : 0.0;
                 p.density[i] = eos.gaugeToDensity(gauge);
@@ -193,8 +195,7 @@ void Simulation<Dim>::initialiseWallDensity()
 }
 
 // A particle outside the grid would leave the cell list incomplete: never go on with one.
-template <int Dim>
-void Simulation<Dim>::buildCells()
+template <int Dim> void Simulation<Dim>::buildCells()
 {
     const auto outside = cells_.build(particles_.position);
     if (!outside) return;
@@ -202,11 +203,11 @@ void Simulation<Dim>::buildCells()
     const std::size_t i = *outside;
     throw RunError(fmt::format("wall particle {} at ({}) lies outside the domain of constant/particles.h5\n"
                                "    hint: widen 'domain' in system/particleDict and run genParticles again",
-                               particles_.id[i], fmt::join(particles_.position[i].data(), particles_.position[i].data() + Dim, " ")));
+                               particles_.id[i],
+                               fmt::join(particles_.position[i].data(), particles_.position[i].data() + Dim, " ")));
 }
 
-template <int Dim>
-void Simulation<Dim>::checkParticles() const
+template <int Dim> void Simulation<Dim>::checkParticles() const
 {
     const auto& p = particles_;
     auto finite = [&](std::size_t i) {
@@ -237,12 +238,11 @@ void Simulation<Dim>::checkParticles() const
             "    hint: {}",
             p.id[i], isFinite ? "left the domain" : "has a value that is not finite", time_, x, v, p.density[i],
             isFinite ? "check the walls enclose the fluid, or widen 'domain' in system/particleDict"
-                   : "the run became unstable: lower maxCo in system/controlDict, or add artificial viscosity"));
+                     : "the run became unstable: lower maxCo in system/controlDict, or add artificial viscosity"));
     }
 }
 
-template <int Dim>
-void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
+template <int Dim> void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
 {
     {
         const PhaseTimer timer(phases_.neighbourSearch);
@@ -272,14 +272,12 @@ void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
     std::visit(
         [&](const auto& kernel, const auto& viscosity) {
             using Visc = std::decay_t<decltype(viscosity)>;
-            computeRates<Dim, std::decay_t<decltype(kernel)>, Visc>(particles_, cells_, kernel, model_,
-                                                                     walls_, rates);
+            computeRates<Dim, std::decay_t<decltype(kernel)>, Visc>(particles_, cells_, kernel, model_, walls_, rates);
         },
         kernel_, viscosity_);
 }
 
-template <int Dim>
-double Simulation<Dim>::maxFluidSpeed() const
+template <int Dim> double Simulation<Dim>::maxFluidSpeed() const
 {
     double speed2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : speed2)
@@ -288,8 +286,7 @@ double Simulation<Dim>::maxFluidSpeed() const
     return std::sqrt(speed2);
 }
 
-template <int Dim>
-void Simulation<Dim>::write(std::ostream& log)
+template <int Dim> void Simulation<Dim>::write(std::ostream& log)
 {
     const PhaseTimer timer(phases_.output);
     const std::string name = timeName(time_, control_.timePrecision);
@@ -316,8 +313,7 @@ void Simulation<Dim>::write(std::ostream& log)
 
 // Between steps, from the cell list of the last evaluation (same positions): particles,
 // their rates and the integrator's history move together.
-template <int Dim>
-void Simulation<Dim>::reorderParticles()
+template <int Dim> void Simulation<Dim>::reorderParticles()
 {
     const PhaseTimer timer(phases_.neighbourSearch);
     reordering_.compute(cells_, particles_.fluidCount, particles_.size());
@@ -330,8 +326,7 @@ void Simulation<Dim>::reorderParticles()
     std::visit([&](auto& integrator) { integrator.permute(reordering_); }, integrator_);
 }
 
-template <int Dim>
-void Simulation<Dim>::advance(double dt)
+template <int Dim> void Simulation<Dim>::advance(double dt)
 {
     if (control_.reorderEvery > 0 && step_ % control_.reorderEvery == 0) reorderParticles();
     std::visit(
@@ -358,8 +353,7 @@ void Simulation<Dim>::advance(double dt)
 
 // A step that failed leaves the particles as they were before it, written as the last good
 // state, so the user can look at what went wrong and restart from just before it.
-template <int Dim>
-void Simulation<Dim>::writeLastGoodState(double time, long long step, std::ostream& log)
+template <int Dim> void Simulation<Dim>::writeLastGoodState(double time, long long step, std::ostream& log)
 {
     std::visit([&](const auto& integrator) { integrator.restoreStart(particles_); }, integrator_);
     time_ = time;
@@ -369,8 +363,7 @@ void Simulation<Dim>::writeLastGoodState(double time, long long step, std::ostre
     write(log);
 }
 
-template <int Dim>
-RunSummary Simulation<Dim>::run(std::ostream& log)
+template <int Dim> RunSummary Simulation<Dim>::run(std::ostream& log)
 {
     const auto wallStart = Clock::now();
     printRunHeader(log, setup_, particles_);
@@ -378,9 +371,8 @@ RunSummary Simulation<Dim>::run(std::ostream& log)
     std::optional<WriteSchedule> schedule;
     schedule.emplace(control_, time_, 0.0);
     const auto controlOverrides = setup_.overrides.find("system/controlDict");
-    ControlDictWatcher watcher(setup_.caseDir, controlOverrides == setup_.overrides.end()
-                                                   ? std::vector<Override>{}
-                                                   : controlOverrides->second);
+    ControlDictWatcher watcher(setup_.caseDir, controlOverrides == setup_.overrides.end() ? std::vector<Override>{}
+                                                                                          : controlOverrides->second);
     const StopSignals signals;
     evaluateRates(rates_);
 
@@ -453,21 +445,20 @@ RunSummary Simulation<Dim>::run(std::ostream& log)
     return summary;
 }
 
-template <int Dim>
-RunSummary Simulation<Dim>::runSteps(long long steps)
+template <int Dim> RunSummary Simulation<Dim>::runSteps(long long steps)
 {
     const auto wallStart = Clock::now();
     phases_ = {};
     evaluateRates(rates_);
     for (long long k = 0; k < steps; ++k) {
-        if (control_.adjustTimeStep) deltaT_ = chooseTimeStep(stepInputs_, maxFluidSpeed(), rates_.maxAcceleration).deltaT;
+        if (control_.adjustTimeStep)
+            deltaT_ = chooseTimeStep(stepInputs_, maxFluidSpeed(), rates_.maxAcceleration).deltaT;
         advance(deltaT_);
     }
     return {time_, steps, 0, secondsSince(wallStart), phases_};
 }
 
-template <int Dim>
-void Simulation<Dim>::writeTime(std::ostream& log)
+template <int Dim> void Simulation<Dim>::writeTime(std::ostream& log)
 {
     if (!writer_) writer_.emplace(setup_.caseDir, setup_.caseName);
     write(log);

@@ -1,19 +1,19 @@
 #pragma once
 // The WCSPH run of one case: the time loop, the formulation chosen once at start, the
 // writing of time directories. Applications only build it and call run().
-#include "functionObjects/FunctionObject.hpp"
 #include "case/CaseSetup.hpp"
 #include "formats/TimeDirectoryWriter.hpp"
+#include "formulation/EquationOfStateChoice.hpp"
+#include "functionObjects/FunctionObject.hpp"
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 #include "particles/Reordering.hpp"
-#include "formulation/EquationOfStateChoice.hpp"
 #include "sph/KernelRegistry.hpp"
 #include "sph/PairModel.hpp"
 #include "time/PredictorCorrector.hpp"
 #include "time/Symplectic.hpp"
-#include "time/Verlet.hpp"
 #include "time/TimeStepControl.hpp"
+#include "time/Verlet.hpp"
 
 #include <chrono>
 #include <iosfwd>
@@ -55,13 +55,12 @@ private:
     std::chrono::steady_clock::time_point start_;
 };
 
-template <int Dim>
-class Simulation {
+template <int Dim> class Simulation {
 public:
     // freshStart: particles come from particles.h5 and take the initial fields of 0/;
     // otherwise they are a restart state at startTime.
-    Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, const DomainBounds& domain,
-               double startTime, long long startStep, bool freshStart);
+    Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, const DomainBounds& domain, double startTime,
+               long long startStep, bool freshStart);
 
     RunSummary run(std::ostream& log);
 

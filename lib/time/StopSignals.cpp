@@ -30,7 +30,13 @@ StopSignals::~StopSignals()
     std::signal(SIGTERM, previousTerm);
 }
 
-bool StopSignals::requested() { return received.load() != 0; }
-int StopSignals::signal() { return received.load(); }
+bool StopSignals::requested()
+{
+    return received.load() != 0;
+}
+int StopSignals::signal()
+{
+    return received.load();
+}
 
 } // namespace marea

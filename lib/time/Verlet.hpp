@@ -9,8 +9,7 @@
 
 namespace marea {
 
-template <int Dim>
-class Verlet {
+template <int Dim> class Verlet {
 public:
     explicit Verlet(int correctEvery) : correctEvery_(correctEvery) {}
 
@@ -27,7 +26,8 @@ public:
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t ii = 0; ii < nFluid; ++ii) {
             const std::size_t i = static_cast<std::size_t>(ii);
-            p.position[i] += dt * advectionVelocity(p, rates, i, p.velocity[i]) + (0.5 * dt * dt) * rates.acceleration[i];
+            p.position[i] +=
+                dt * advectionVelocity(p, rates, i, p.velocity[i]) + (0.5 * dt * dt) * rates.acceleration[i];
             p.velocity[i] = base.velocity[i] + span * rates.acceleration[i];
             p.density[i] = base.density[i] + span * rates.densityRate[i];
             if (thermal) p.temperature[i] = base.temperature[i] + span * rates.temperatureRate[i];
@@ -37,8 +37,7 @@ public:
     }
 
     // After the particles were reordered: the previous state follows them.
-    template <class Reorder>
-    void permute(Reorder& reorder)
+    template <class Reorder> void permute(Reorder& reorder)
     {
         if (previous_.velocity.empty()) return;
         reorder.permute(previous_.position);
@@ -49,7 +48,10 @@ public:
     }
 
     // The state at the start of the last step, for writing the last good state.
-    void restoreStart(ParticleSet<Dim>& p) const { previous_.restore(p); }
+    void restoreStart(ParticleSet<Dim>& p) const
+    {
+        previous_.restore(p);
+    }
 
 private:
     int correctEvery_;

@@ -35,8 +35,7 @@ public:
     bool due(double t, long long step, double clock)
     {
         switch (control_.writeControl) {
-        case WriteControl::timeStep:
-            return step % static_cast<long long>(control_.writeInterval) == 0;
+        case WriteControl::timeStep: return step % static_cast<long long>(control_.writeInterval) == 0;
         case WriteControl::clockTime:
             if (clock - lastClock_ >= control_.writeInterval) {
                 lastClock_ = clock;

@@ -87,10 +87,14 @@ int main(int argc, char** argv)
     std::vector<fs::path> inputs;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
-        if (arg == "-runs" && i + 1 < argc) runs = std::atoll(argv[++i]);
-        else if (arg == "-seed" && i + 1 < argc) seed = std::strtoull(argv[++i], nullptr, 10);
-        else if (arg == "-max_total_time" && i + 1 < argc) maxSeconds = std::atof(argv[++i]);
-        else inputs.emplace_back(arg);
+        if (arg == "-runs" && i + 1 < argc)
+            runs = std::atoll(argv[++i]);
+        else if (arg == "-seed" && i + 1 < argc)
+            seed = std::strtoull(argv[++i], nullptr, 10);
+        else if (arg == "-max_total_time" && i + 1 < argc)
+            maxSeconds = std::atof(argv[++i]);
+        else
+            inputs.emplace_back(arg);
     }
     std::vector<std::string> corpus;
     for (const auto& input : inputs) {

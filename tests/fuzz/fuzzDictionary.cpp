@@ -7,10 +7,10 @@
 #include "case/ControlDict.hpp"
 #include "case/Dictionary.hpp"
 #include "case/InitialFields.hpp"
-#include "core/InputError.hpp"
 #include "case/ParticleDict.hpp"
 #include "case/PhysicalProperties.hpp"
 #include "case/SphSchemes.hpp"
+#include "core/InputError.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,4 +1,4 @@
-"""The dam-break tutorial as a user runs it (seed section 5.3, to t = 6.2 s): no particle
+"""The dam-break tutorial as a user runs it (section 5.3 of the paper, to t = 6.2 s): no particle
 passes a wall at any write time, and the total fluid mass is conserved exactly."""
 from mareaCase import check, check_contained_and_conserved, prepare, run, time_directories
 

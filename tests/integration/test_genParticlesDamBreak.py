@@ -9,8 +9,8 @@ fluid, wall = p["kind"] == 0, p["kind"] == 1
 dx = p["dx"]
 check(fluid.sum() == 29 * 58, f"1682 fluid particles (29 x 58 for a 1 x 2 m column at dx {dx}): {fluid.sum()}")
 check(wall.sum() == 4 * round(4 / (dx / 2)), f"936 wall particles at dx/2 on the four sides: {wall.sum()}")
-check(np.allclose(p["mass"][fluid], 1000 * dx**2), "fluid mass rho0 dx^2 (seed eq. 34)")
-check(np.isclose(p["h"], 1.333 * dx), "h = 1.333 dx (seed eq. 33)")
+check(np.allclose(p["mass"][fluid], 1000 * dx**2), "fluid mass rho0 dx^2 (eq. 34 of the paper)")
+check(np.isclose(p["h"], 1.333 * dx), "h = 1.333 dx (eq. 33 of the paper)")
 x = p["position"]
 check(x[fluid, 0].min() > 0 and x[fluid, 0].max() < 1 and x[fluid, 1].max() < 2, "fluid inside the column")
 check(np.allclose(np.linalg.norm(p["normal"][wall], axis=1), 1.0), "wall normals are unit vectors")

@@ -1,4 +1,4 @@
-"""Circular patch of fluid (seed section 5.3.2): the semi-axes of the patch against the exact
+"""Circular patch of fluid (section 5.3.2 of the paper): the semi-axes of the patch against the exact
 solution, for each formulation run by Allrun.
 
     python3 plotCircularPatch.py [formulation ...]     (default: euler classicSPH WCSPH)

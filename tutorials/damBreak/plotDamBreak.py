@@ -1,4 +1,4 @@
-"""Dam break (seed section 5.3): the seed's figures 6 and 7 and the surge front.
+"""Dam break (section 5.3 of the paper): the seed's figures 6 and 7 and the surge front.
 
     python3 plotDamBreak.py [case]           (default: the current directory)
 

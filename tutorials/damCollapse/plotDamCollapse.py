@@ -1,4 +1,4 @@
-"""Dam collapse (seed section 5.3.1): surge front Z and residual column height H of marea
+"""Dam collapse (section 5.3.1 of the paper): surge front Z and residual column height H of marea
 against Martin & Moyce's experiment, in the seed's dimensionless variables
 
     Time = t sqrt(g/a),   Z/a,   H/a        (a: width = height of the square column)

@@ -1,4 +1,4 @@
-"""Shear-driven (lid-driven) cavity (seed section 5.1): the velocity of the last write time on
+"""Shear-driven (lid-driven) cavity (section 5.1 of the paper): the velocity of the last write time on
 the two centrelines, the primary vortex centre and the streamlines.
 
     python3 plotShearDrivenCavity.py [case]        (default: the current directory)

@@ -47,23 +47,22 @@ StartPoint chooseStart(const CaseSetup& setup)
     }
     if (setup.control.startTime == 0.0) return {};
     for (const auto& [t, name] : listTimeDirectories(setup.caseDir))
-        if (std::fabs(t - setup.control.startTime) <= 1e-9 * std::max(1.0, t) && fs::exists(setup.caseDir / name / "state.h5"))
+        if (std::fabs(t - setup.control.startTime) <= 1e-9 * std::max(1.0, t) &&
+            fs::exists(setup.caseDir / name / "state.h5"))
             return {false, t, setup.caseDir / name / "state.h5"};
     throw InputError("system/controlDict", 0, "startTime",
                      fmt::format("no written time {} with a state.h5 to start from", setup.control.startTime),
                      "use startTime 0, startFrom latestTime, or a time listed by 'ls'");
 }
 
-template <int Dim>
-Vector<Dim> gravityVector(const std::vector<double>& g)
+template <int Dim> Vector<Dim> gravityVector(const std::vector<double>& g)
 {
     Vector<Dim> v;
     for (int d = 0; d < Dim; ++d) v[d] = g[static_cast<std::size_t>(d)];
     return v;
 }
 
-template <int Dim>
-int runCase(const CaseSetup& setup, ParticleFileData file)
+template <int Dim> int runCase(const CaseSetup& setup, ParticleFileData file)
 {
     const DomainBounds domain{file.domainMin, file.domainMax, file.periodic};
     const StartPoint start = chooseStart(setup);
@@ -76,8 +75,8 @@ int runCase(const CaseSetup& setup, ParticleFileData file)
     long long step = 0;
     if (start.fresh) {
         particles = particleSetFromFile<Dim>(file);
-        applyInitialFields(particles, InitialFieldSet{setup.U, setup.p, setup.T},
-                           makeEquationOfState(setup.physics), gravityVector<Dim>(setup.gravity));
+        applyInitialFields(particles, InitialFieldSet{setup.U, setup.p, setup.T}, makeEquationOfState(setup.physics),
+                           gravityVector<Dim>(setup.gravity));
     } else {
         const StateFileData state = readStateFile(start.state);
         particles = particleSetFromState<Dim>(state);

@@ -6,12 +6,12 @@
 //   benchmark [-sizes 20000,100000] [-steps 40] [-warmup 5] [-repeats 3] [-threads N]
 //             [-threads-scan 1,2] [-integrator predictorCorrector|symplectic|verlet]
 //             [-output] [-case DIR]
-#include "geometry/ParticleGenerator.hpp"
 #include "case/CaseSetup.hpp"
 #include "case/CommandLine.hpp"
 #include "case/ParticleDict.hpp"
-#include "neighbours/CellList.hpp"
 #include "formulation/InitialConditions.hpp"
+#include "geometry/ParticleGenerator.hpp"
+#include "neighbours/CellList.hpp"
 #include "particles/ParticleSetIO.hpp"
 #include "sph/KernelRegistry.hpp"
 #include "time/Simulation.hpp"
@@ -66,11 +66,11 @@ struct SizeResult {
     int threads = 0;
     int steps = 0;
     double dx = 0.0;
-    double neighbours = 0.0; // mean per fluid particle, within the kernel support
-    double wallMedian = 0.0; // seconds of one repeat
+    double neighbours = 0.0;                            // mean per fluid particle, within the kernel support
+    double wallMedian = 0.0;                            // seconds of one repeat
     double pssMin = 0.0, pssMedian = 0.0, pssMax = 0.0; // particle-steps per second
     double pairsPerSecond = 0.0;
-    double share[4] = {}; // neighbour search, pair loops, integration, output
+    double share[4] = {};       // neighbour search, pair loops, integration, output
     double writeSeconds = -1.0; // median write of one time directory; < 0: not measured
     long long writeBytes = 0;
     long long baselineBytes = 0; // VmRSS before generation
@@ -348,7 +348,8 @@ std::optional<SizeResult> measureInChild(const Options& options, const CaseSetup
     }
     close(fds[0]);
     int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || got != sizeof r) {
         if (WIFSIGNALED(status))
             std::cerr << "--> benchmark: size " << size << " killed by signal " << WTERMSIG(status) << "\n";
@@ -357,7 +358,10 @@ std::optional<SizeResult> measureInChild(const Options& options, const CaseSetup
     return r;
 }
 
-std::string mega(double v) { return fmt::format("{:.3f}", v / 1e6); }
+std::string mega(double v)
+{
+    return fmt::format("{:.3f}", v / 1e6);
+}
 
 void printHeader(const Options& options, const CaseSetup& setup, const ParticleSettings& settings)
 {
@@ -392,15 +396,18 @@ void printRow(const SizeResult& r)
     const double n = static_cast<double>(r.total());
     fmt::print("{:>9} {:>9} {:>7.1f} {:>4} {:>5} {:>8.3f} {:>23} {:>9.1f} {:>4} {:>22} {:>6.0f} {:>8.0f} {:>8}\n",
                r.fluid, r.wall, r.neighbours, r.threads, r.steps, r.wallMedian,
-               fmt::format("{}/{}/{}", mega(r.pssMin), mega(r.pssMedian), mega(r.pssMax)), r.pairsPerSecond / 1e6,
-               "", fmt::format("{:.0f}/{:.0f}/{:.0f}/{:.0f}", 100 * r.share[0], 100 * r.share[1], 100 * r.share[2],
-                               100 * r.share[3]),
+               fmt::format("{}/{}/{}", mega(r.pssMin), mega(r.pssMedian), mega(r.pssMax)), r.pairsPerSecond / 1e6, "",
+               fmt::format("{:.0f}/{:.0f}/{:.0f}/{:.0f}", 100 * r.share[0], 100 * r.share[1], 100 * r.share[2],
+                           100 * r.share[3]),
                static_cast<double>(r.peakBytes - r.baselineBytes) / n, static_cast<double>(r.peakBytes) / n,
                r.writeSeconds >= 0.0 ? fmt::format("{:.3f}", r.writeSeconds) : std::string("-"));
     std::fflush(stdout);
 }
 
-const char* verdict(bool met) { return met ? "met" : "NOT met"; }
+const char* verdict(bool met)
+{
+    return met ? "met" : "NOT met";
+}
 
 // One line per target of docs/performance.md, where the sizes and threads run allow it.
 void printSummary(const std::vector<SizeResult>& results, const std::vector<int>& threadCounts)
@@ -429,10 +436,10 @@ void printSummary(const std::vector<SizeResult>& results, const std::vector<int>
                 const SizeResult* b = find(size, threadCounts[k]);
                 if (!a || !b) continue;
                 const double speedUp = b->pssMedian / a->pssMedian;
-                fmt::print("  speed-up {} threads vs {} at {} fluid: {:.2f}x{}\n", threadCounts[k], base, a->fluid,
-                           speedUp,
-                           threadCounts[k] == 2 && base == 1 ? fmt::format(" (target >= 1.8): {}", verdict(speedUp >= 1.8))
-                                                             : std::string());
+                fmt::print(
+                    "  speed-up {} threads vs {} at {} fluid: {:.2f}x{}\n", threadCounts[k], base, a->fluid, speedUp,
+                    threadCounts[k] == 2 && base == 1 ? fmt::format(" (target >= 1.8): {}", verdict(speedUp >= 1.8))
+                                                      : std::string());
             }
     }
     if (sizes.size() > 1)
@@ -488,7 +495,8 @@ int main(int argc, char** argv)
     app.add_option("--integrator", options.integrator, "default: the case's")
         ->check(CLI::IsMember({"predictorCorrector", "symplectic", "verlet"}));
     app.add_flag("--output", options.output, "also time writing one time directory (vtp + state.h5) per repeat");
-    app.add_option("--case", options.caseDir, "the case that gives the formulation (default: <repo>/tutorials/damBreak)");
+    app.add_option("--case", options.caseDir,
+                   "the case that gives the formulation (default: <repo>/tutorials/damBreak)");
     auto arguments = openFoamStyleArguments(
         argc, argv,
         {"sizes", "steps", "warmup", "repeats", "threads", "threads-scan", "integrator", "output", "case", "help"});

@@ -31,14 +31,13 @@ double median(std::vector<double> values)
     return values[values.size() / 2];
 }
 
-double timeOf(const std::function<void()> &work, int repeats)
+double timeOf(const std::function<void()>& work, int repeats)
 {
     std::vector<double> seconds;
     for (int r = 0; r < repeats; ++r) {
         const auto start = std::chrono::steady_clock::now();
         work();
-        seconds.push_back(
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
     return median(seconds);
 }
@@ -85,28 +84,26 @@ marea::TimeDirectoryData makeContent(std::size_t n)
     marea::TimeDirectoryData content;
     content.fluid.dimension = 2;
     content.fluid.positions = s.position;
-    content.fluid.fields = {{"velocity", 2, s.velocity, true},
-                            {"pressure", 1, s.pressure, false},
-                            {"density", 1, s.density, false}};
+    content.fluid.fields = {
+        {"velocity", 2, s.velocity, true}, {"pressure", 1, s.pressure, false}, {"density", 1, s.density, false}};
     content.fluid.idFields = {{"id", s.id}};
     content.walls.dimension = 2;
     content.state = std::move(s);
     return content;
 }
 
-std::vector<int> parseLevels(const std::string &text)
+std::vector<int> parseLevels(const std::string& text)
 {
     std::vector<int> levels;
     std::stringstream in(text);
     std::string item;
-    while (std::getline(in, item, ','))
-        levels.push_back(std::stoi(item));
+    while (std::getline(in, item, ',')) levels.push_back(std::stoi(item));
     return levels;
 }
 
 } // namespace
 
-int main(int argc, char **argv)
+int main(int argc, char** argv)
 {
     std::size_t n = 1'000'000;
     int repeats = 3;
@@ -137,8 +134,7 @@ int main(int argc, char **argv)
 
         for (const int level : levels) {
             const fs::path file = scratch / ("fluid-" + std::to_string(level) + ".vtp");
-            const double t = timeOf(
-                [&] { marea::writeVtp(file, content.fluid, marea::VtpOptions{level}); }, repeats);
+            const double t = timeOf([&] { marea::writeVtp(file, content.fluid, marea::VtpOptions{level}); }, repeats);
             std::printf("fluid.vtp  zlib level %d: %8.3f s  %8.1f MB\n", level, t,
                         static_cast<double>(fs::file_size(file)) / 1e6);
         }
@@ -153,10 +149,9 @@ int main(int argc, char **argv)
         fs::create_directories(caseDir);
         marea::TimeDirectoryWriter writer(caseDir, "case");
         const double tDir = timeOf([&] { writer.write(0.05, "0.05", content.view()); }, repeats);
-        std::printf("time directory (default level %d): %8.3f s\n",
-                    marea::VtpOptions{}.compressionLevel, tDir);
+        std::printf("time directory (default level %d): %8.3f s\n", marea::VtpOptions{}.compressionLevel, tDir);
         fs::remove_all(scratch);
-    } catch (const std::exception &error) {
+    } catch (const std::exception& error) {
         std::fprintf(stderr, "benchmarkOutput: %s\n", error.what());
         return 1;
     }

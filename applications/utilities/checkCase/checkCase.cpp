@@ -2,15 +2,15 @@
 // would, without running and without writing anything, and prints what the run would be:
 // particles per region, dx, h, c0, the first time step, the number of steps and writes, and
 // a rough run time. Exit status: 0 the case is good, 1 bad input (the message says what).
-#include "functionObjects/FunctionObjects.hpp"
-#include "geometry/ParticleGenerator.hpp"
 #include "case/CaseSetup.hpp"
 #include "case/CommandLine.hpp"
-#include "core/InputError.hpp"
 #include "case/ParticleDict.hpp"
+#include "core/InputError.hpp"
 #include "formats/ParticleFile.hpp"
 #include "formats/StateFile.hpp"
 #include "formats/TimeName.hpp"
+#include "functionObjects/FunctionObjects.hpp"
+#include "geometry/ParticleGenerator.hpp"
 #include "time/TimeStepControl.hpp"
 
 #include <CLI/CLI.hpp>
@@ -47,8 +47,10 @@ StartPoint startPoint(const marea::CaseSetup& setup, int dimension)
     std::optional<marea::TimeDirectory> restart;
     if (setup.control.startFrom == marea::StartFrom::latestTime) {
         const auto latest = marea::latestTime(setup.caseDir);
-        if (latest && latest->first > 0.0 && fs::exists(setup.caseDir / latest->second / "state.h5")) restart = latest;
-        else start = {};
+        if (latest && latest->first > 0.0 && fs::exists(setup.caseDir / latest->second / "state.h5"))
+            restart = latest;
+        else
+            start = {};
     } else if (setup.control.startTime != 0.0) {
         for (const auto& entry : marea::listTimeDirectories(setup.caseDir))
             if (std::fabs(entry.first - setup.control.startTime) <= 1e-9 * std::max(1.0, entry.first) &&
@@ -62,15 +64,16 @@ StartPoint startPoint(const marea::CaseSetup& setup, int dimension)
     if (restart) {
         const marea::StateFileData state = marea::readStateFile(setup.caseDir / restart->second / "state.h5");
         if (state.dimension != dimension)
-            throw InputError(restart->second + "/state.h5", 0, "dimension",
-                             fmt::format("the state is {}-D but constant/particles.h5 is {}-D", state.dimension, dimension),
-                             "remove the time directories of the old run (listTimes -rm) or run genParticles again");
+            throw InputError(
+                restart->second + "/state.h5", 0, "dimension",
+                fmt::format("the state is {}-D but constant/particles.h5 is {}-D", state.dimension, dimension),
+                "remove the time directories of the old run (listTimes -rm) or run genParticles again");
         start = {restart->first, restart->second};
     }
     if (start.time >= setup.control.endTime)
         throw InputError("system/controlDict", 0, "endTime",
-                         fmt::format("the run would start at {} (time {}), which is not before endTime {}",
-                                     start.time, start.from, setup.control.endTime),
+                         fmt::format("the run would start at {} (time {}), which is not before endTime {}", start.time,
+                                     start.from, setup.control.endTime),
                          "raise endTime to run further, or remove later time directories (listTimes -rm)");
     return start;
 }
@@ -83,7 +86,8 @@ void checkParticlesMatchDict(const marea::ParticleFileData& file, const marea::P
                          "run genParticles again: the particles were made from an older particleDict");
     };
     if (file.dimension != settings.dimension)
-        stale("dimension", fmt::format("holds {}-D particles, but dimension is {}", file.dimension, settings.dimension));
+        stale("dimension",
+              fmt::format("holds {}-D particles, but dimension is {}", file.dimension, settings.dimension));
     if (std::fabs(file.dx - settings.dx) > 1e-12 * settings.dx)
         stale("dx", fmt::format("was made with dx {}, but dx is {}", file.dx, settings.dx));
     if (std::fabs(file.hdx - settings.hdx) > 1e-12 * settings.hdx)
@@ -119,8 +123,8 @@ void check(const fs::path& caseDir, const std::vector<std::string>& sets)
     const bool generated = fs::exists(particlesPath);
     // Without a particle file the counts come from generating in memory, as genParticles
     // would: that also tries the geometry file.
-    const marea::ParticleFileData file = generated ? marea::readParticleFile(particlesPath)
-                                                   : marea::generateParticles(settings, caseDir);
+    const marea::ParticleFileData file =
+        generated ? marea::readParticleFile(particlesPath) : marea::generateParticles(settings, caseDir);
     if (generated) checkParticlesMatchDict(file, settings);
     const marea::CaseSetup setup = marea::readCase(caseDir, file.dimension, overrides);
     const auto types = marea::functionObjectTypes();
@@ -131,8 +135,9 @@ void check(const fs::path& caseDir, const std::vector<std::string>& sets)
                              fmt::format("valid types: {}", fmt::join(types, ", ")));
 
     fmt::print("Case : {}\n\n", fs::weakly_canonical(fs::absolute(caseDir)).string());
-    fmt::print("Particles ({}):\n", generated ? "constant/particles.h5"
-                                              : "constant/particles.h5 not generated yet: counted as genParticles would make them");
+    fmt::print("Particles ({}):\n",
+               generated ? "constant/particles.h5"
+                         : "constant/particles.h5 not generated yet: counted as genParticles would make them");
     fmt::print("    {:<20} {:<6} {:>10}\n", "region", "type", "particles");
     const std::vector<std::size_t> counts = marea::regionCounts(file);
     std::size_t fluid = 0;
@@ -155,12 +160,14 @@ void check(const fs::path& caseDir, const std::vector<std::string>& sets)
     const marea::TimeStepChoice estimate = marea::chooseTimeStep(
         {c.maxCo, h, setup.physics.c0, morris ? setup.physics.nu : 0.0, c.maxDeltaT}, 0.0, std::sqrt(gravity));
     const double dt = c.adjustTimeStep ? estimate.deltaT : c.deltaT;
-    fmt::print("dimension {}, dx = {}, h = {}, c0 = {} m/s, rho0 = {}\n", file.dimension, file.dx, h,
-               setup.physics.c0, setup.physics.rho0);
+    fmt::print("dimension {}, dx = {}, h = {}, c0 = {} m/s, rho0 = {}\n", file.dimension, file.dx, h, setup.physics.c0,
+               setup.physics.rho0);
     fmt::print("Time step: maxCo h / c0 = {:.4g} s", c.maxCo * h / setup.physics.c0);
     if (morris) fmt::print(", viscous 0.125 h^2 / nu = {:.4g} s", 0.125 * h * h / setup.physics.nu);
-    if (c.adjustTimeStep) fmt::print("\n    first step {:.4g} s (limited by {}; adjusted as the run goes)\n", dt, estimate.criterion);
-    else fmt::print("\n    fixed deltaT {:.4g} s (adjustTimeStep off)\n", dt);
+    if (c.adjustTimeStep)
+        fmt::print("\n    first step {:.4g} s (limited by {}; adjusted as the run goes)\n", dt, estimate.criterion);
+    else
+        fmt::print("\n    fixed deltaT {:.4g} s (adjustTimeStep off)\n", dt);
 
     const StartPoint start = startPoint(setup, file.dimension);
     const double span = c.endTime - start.time;
@@ -185,8 +192,9 @@ int main(int argc, char** argv)
     CLI::App app{"checkCase: validates the dictionaries and the particle file of a case without running "
                  "or writing anything, and prints a summary of the run."};
     app.add_option("--case", caseDir, "case directory (default: the current one)");
-    app.add_option("--set", sets, "check with a dictionary entry overridden, as wcsph -set does, e.g. "
-                                  "-set controlDict/endTime=0.1")
+    app.add_option("--set", sets,
+                   "check with a dictionary entry overridden, as wcsph -set does, e.g. "
+                   "-set controlDict/endTime=0.1")
         ->allow_extra_args(false);
     app.set_version_flag("--version", MAREA_VERSION);
     auto arguments = marea::openFoamStyleArguments(argc, argv, {"case", "set", "help", "version"});

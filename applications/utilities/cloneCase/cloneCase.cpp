@@ -67,8 +67,9 @@ void clone(const fs::path& source, const fs::path& target, bool latestTime, bool
     const fs::path src = absolutePath(source);
     const fs::path dst = absolutePath(target);
     if (isInside(dst, src) || isInside(src, dst))
-        throw CloneError(fmt::format("the target {} and the source {} lie inside one another", dst.string(), src.string()),
-                         "clone to a directory beside the source, e.g. ../" + src.filename().string() + "Clone");
+        throw CloneError(
+            fmt::format("the target {} and the source {} lie inside one another", dst.string(), src.string()),
+            "clone to a directory beside the source, e.g. ../" + src.filename().string() + "Clone");
     if (fs::exists(dst) && !force)
         throw CloneError(dst.string() + " exists", "choose another TARGET, or add -force to replace it");
     if (!fs::is_directory(dst.parent_path()))
@@ -106,8 +107,9 @@ int main(int argc, char** argv)
     bool latestTime = false, force = false;
     CLI::App app{"cloneCase: copies the inputs of a case (system/, constant/ with the particles, 0/, "
                  "Allrun, Allclean, *.py) to a new case that runs as it is."};
-    app.add_option("SOURCE TARGET", positional, "the case to clone and the new case (which must not exist, "
-                                                "unless -force); with -case only TARGET")
+    app.add_option("SOURCE TARGET", positional,
+                   "the case to clone and the new case (which must not exist, "
+                   "unless -force); with -case only TARGET")
         ->required()
         ->expected(1, 2);
     app.add_option("--case", caseDir, "the case to clone, instead of SOURCE");

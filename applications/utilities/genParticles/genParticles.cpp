@@ -1,12 +1,12 @@
 // genParticles: reads system/particleDict (and the .geo it names), fills the regions with
 // fluid and wall particles and writes constant/particles.h5, the solver's starting point.
 // Exit status: 0 written, 1 bad input (nothing is written then).
-#include "geometry/ParticleGenerator.hpp"
 #include "case/CommandLine.hpp"
-#include "core/InputError.hpp"
 #include "case/ParticleDict.hpp"
+#include "core/InputError.hpp"
 #include "formats/ParticleFile.hpp"
 #include "formats/ParticlePreview.hpp"
+#include "geometry/ParticleGenerator.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -34,13 +34,12 @@ void printSummary(const marea::ParticleSettings& settings, const marea::Generate
     const std::vector<std::size_t> counts = marea::regionCounts(particles);
     fmt::print("{:<20} {:<6} {:>10}\n", "region", "type", "particles");
     for (std::size_t i = 0; i < counts.size(); ++i)
-        fmt::print("{:<20} {:<6} {:>10}\n", particles.regionNames[i],
-                   particles.regionKinds[i] == 0 ? "fluid" : "wall", counts[i]);
+        fmt::print("{:<20} {:<6} {:>10}\n", particles.regionNames[i], particles.regionKinds[i] == 0 ? "fluid" : "wall",
+                   counts[i]);
     fmt::print("{:<20} {:<6} {:>10}\n\n", "total", "", particles.size());
-    fmt::print("dimension {}, dx = {}, h = {} (hdx {}), wall spacing dp = {}\n", settings.dimension,
-               settings.dx, settings.h(), settings.hdx, 0.5 * settings.dx);
-    fmt::print("domain ({}) to ({})\n", fmt::join(particles.domainMin, " "),
-               fmt::join(particles.domainMax, " "));
+    fmt::print("dimension {}, dx = {}, h = {} (hdx {}), wall spacing dp = {}\n", settings.dimension, settings.dx,
+               settings.h(), settings.hdx, 0.5 * settings.dx);
+    fmt::print("domain ({}) to ({})\n", fmt::join(particles.domainMin, " "), fmt::join(particles.domainMax, " "));
 }
 
 } // namespace
@@ -71,7 +70,8 @@ int main(int argc, char** argv)
         marea::writeParticlePreview(caseDir / "constant" / "particles.vtp", particles);
         printSummary(settings, particles);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        fmt::print("Wrote {} and the preview constant/particles.vtp\n\nExecutionTime = {:.3f} s\n\nEnd\n", file.string(), seconds);
+        fmt::print("Wrote {} and the preview constant/particles.vtp\n\nExecutionTime = {:.3f} s\n\nEnd\n",
+                   file.string(), seconds);
     } catch (const marea::InputError& e) {
         std::cerr << "\n--> marea error: " << e.what() << "\n";
         return 1;

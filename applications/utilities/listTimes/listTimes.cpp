@@ -25,7 +25,8 @@ int main(int argc, char** argv)
     app.add_flag("--rm", remove, "remove the listed time directories (0/ is never removed)");
     app.add_flag("--withZero", withZero, "include the 0/ directory in the list");
     app.set_version_flag("--version", MAREA_VERSION);
-    auto arguments = marea::openFoamStyleArguments(argc, argv, {"case", "latestTime", "rm", "withZero", "help", "version"});
+    auto arguments =
+        marea::openFoamStyleArguments(argc, argv, {"case", "latestTime", "rm", "withZero", "help", "version"});
     auto pointers = marea::argumentPointers(arguments);
     try {
         app.parse(static_cast<int>(arguments.size()), pointers.data());
@@ -54,7 +55,8 @@ int main(int argc, char** argv)
         std::error_code error;
         fs::remove_all(caseDir / name, error);
         if (error) {
-            std::cerr << "--> marea error: cannot remove " << (caseDir / name).string() << ": " << error.message() << "\n";
+            std::cerr << "--> marea error: cannot remove " << (caseDir / name).string() << ": " << error.message()
+                      << "\n";
             status = 1;
         }
     }

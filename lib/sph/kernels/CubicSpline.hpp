@@ -4,16 +4,14 @@
 
 namespace marea {
 
-template <int Dim>
-class CubicSpline {
+template <int Dim> class CubicSpline {
 public:
     static constexpr const char* name = "cubicSpline";
     static constexpr double supportInH = 2.0;
 
     explicit CubicSpline(double h)
         : h_(h), invH_(1.0 / h),
-          sigma_(Dim == 2 ? 10.0 / (7.0 * std::numbers::pi * h * h)
-                          : 1.0 / (std::numbers::pi * h * h * h))
+          sigma_(Dim == 2 ? 10.0 / (7.0 * std::numbers::pi * h * h) : 1.0 / (std::numbers::pi * h * h * h))
     {
     }
 

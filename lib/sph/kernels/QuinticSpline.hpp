@@ -4,16 +4,14 @@
 
 namespace marea {
 
-template <int Dim>
-class QuinticSpline {
+template <int Dim> class QuinticSpline {
 public:
     static constexpr const char* name = "quinticSpline";
     static constexpr double supportInH = 3.0;
 
     explicit QuinticSpline(double h)
         : h_(h), invH_(1.0 / h),
-          sigma_(Dim == 2 ? 7.0 / (478.0 * std::numbers::pi * h * h)
-                          : 1.0 / (120.0 * std::numbers::pi * h * h * h))
+          sigma_(Dim == 2 ? 7.0 / (478.0 * std::numbers::pi * h * h) : 1.0 / (120.0 * std::numbers::pi * h * h * h))
     {
     }
 

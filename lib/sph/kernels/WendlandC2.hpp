@@ -4,16 +4,14 @@
 
 namespace marea {
 
-template <int Dim>
-class WendlandC2 {
+template <int Dim> class WendlandC2 {
 public:
     static constexpr const char* name = "wendlandC2";
     static constexpr double supportInH = 2.0;
 
     explicit WendlandC2(double h)
         : h_(h), invH_(1.0 / h),
-          sigma_(Dim == 2 ? 7.0 / (4.0 * std::numbers::pi * h * h)
-                          : 21.0 / (16.0 * std::numbers::pi * h * h * h))
+          sigma_(Dim == 2 ? 7.0 / (4.0 * std::numbers::pi * h * h) : 21.0 / (16.0 * std::numbers::pi * h * h * h))
     {
     }
 

@@ -46,7 +46,8 @@ TEST(Dictionary, UnknownKeySuggestsNearestWithLine)
 
 TEST(Dictionary, MissingRequiredKey)
 {
-    const auto e = errorOf([] { parseControlDict(Dictionary::fromString("application: wcsph\nendTime: 1\n", "system/controlDict")); });
+    const auto e = errorOf(
+        [] { parseControlDict(Dictionary::fromString("application: wcsph\nendTime: 1\n", "system/controlDict")); });
     EXPECT_EQ(e.key(), "deltaT");
     EXPECT_NE(e.problem().find("missing"), std::string::npos);
 }
@@ -54,7 +55,8 @@ TEST(Dictionary, MissingRequiredKey)
 TEST(Dictionary, WrongTypeAndRange)
 {
     auto e = errorOf([] {
-        parseControlDict(Dictionary::fromString("application: wcsph\nendTime: soon\ndeltaT: 1e-4\nwriteInterval: 1\n", "c"));
+        parseControlDict(
+            Dictionary::fromString("application: wcsph\nendTime: soon\ndeltaT: 1e-4\nwriteInterval: 1\n", "c"));
     });
     EXPECT_EQ(e.key(), "endTime");
     EXPECT_EQ(e.line(), 2);
@@ -70,7 +72,8 @@ TEST(Dictionary, WrongTypeAndRange)
 TEST(Dictionary, EndTimeBeforeStartTime)
 {
     const auto e = errorOf([] {
-        parseControlDict(Dictionary::fromString("application: wcsph\nstartTime: 2\nendTime: 1\ndeltaT: 1e-4\nwriteInterval: 1\n", "c"));
+        parseControlDict(Dictionary::fromString(
+            "application: wcsph\nstartTime: 2\nendTime: 1\ndeltaT: 1e-4\nwriteInterval: 1\n", "c"));
     });
     EXPECT_EQ(e.key(), "endTime");
 }
@@ -84,7 +87,8 @@ TEST(Dictionary, MalformedYamlNamesLine)
 
 TEST(Dictionary, BadChoiceListsValidOnes)
 {
-    const auto e = errorOf([] { parseSphSchemes(Dictionary::fromString("kernel: { type: cubicSpilne }\n", "system/sphSchemes")); });
+    const auto e = errorOf(
+        [] { parseSphSchemes(Dictionary::fromString("kernel: { type: cubicSpilne }\n", "system/sphSchemes")); });
     EXPECT_EQ(e.key(), "kernel.type");
     EXPECT_NE(std::string(e.what()).find("wendlandC2"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("did you mean 'cubicSpline'"), std::string::npos);
@@ -92,7 +96,8 @@ TEST(Dictionary, BadChoiceListsValidOnes)
 
 TEST(Dictionary, CoefficientOutOfRange)
 {
-    auto e = errorOf([] { parseSphSchemes(Dictionary::fromString("viscosity: { type: artificial, alpha: -0.1 }\n", "s")); });
+    auto e =
+        errorOf([] { parseSphSchemes(Dictionary::fromString("viscosity: { type: artificial, alpha: -0.1 }\n", "s")); });
     EXPECT_EQ(e.key(), "viscosity.alpha");
     e = errorOf([] { parseSphSchemes(Dictionary::fromString("xsph: { epsilon: 1.5 }\n", "s")); });
     EXPECT_EQ(e.key(), "xsph.epsilon");
@@ -100,16 +105,20 @@ TEST(Dictionary, CoefficientOutOfRange)
 
 TEST(Dictionary, WallTemperatureDefaultsToWhereTheWallParticlesAre)
 {
-    auto schemes = [](const std::string& text) { return parseSphSchemes(Dictionary::fromString(text, "system/sphSchemes")); };
+    auto schemes = [](const std::string& text) {
+        return parseSphSchemes(Dictionary::fromString(text, "system/sphSchemes"));
+    };
     // adami walls are lattice rows behind the wall surface: mirrored; the seed's walls sit on it: fixed.
-    EXPECT_EQ(schemes("walls: { type: adami }\nenergy: { type: conduction }\n").wallTemperature, WallTemperature::mirrored);
+    EXPECT_EQ(schemes("walls: { type: adami }\nenergy: { type: conduction }\n").wallTemperature,
+              WallTemperature::mirrored);
     EXPECT_EQ(schemes("energy: { type: conduction }\n").wallTemperature, WallTemperature::fixed);
     EXPECT_EQ(schemes("walls: { type: adami }\nenergy: { type: conduction, wallTemperature: fixed }\n").wallTemperature,
               WallTemperature::fixed);
     EXPECT_EQ(schemes("energy: { type: conduction, wallTemperature: mirrored }\n").wallTemperature,
               WallTemperature::mirrored);
 
-    auto e = errorOf([&] { schemes("kernel: { type: cubicSpline }\nenergy:\n  type: conduction\n  wallTemperature: mirror\n"); });
+    auto e = errorOf(
+        [&] { schemes("kernel: { type: cubicSpline }\nenergy:\n  type: conduction\n  wallTemperature: mirror\n"); });
     EXPECT_EQ(e.file(), "system/sphSchemes");
     EXPECT_EQ(e.line(), 4);
     EXPECT_EQ(e.key(), "energy.wallTemperature");
@@ -121,7 +130,8 @@ TEST(Dictionary, WallTemperatureDefaultsToWhereTheWallParticlesAre)
 TEST(Dictionary, TransportVelocityNeedsSummationAndAPositivePressure)
 {
     const std::string summation = "density: { equation: summation }\n";
-    const auto s = parseSphSchemes(Dictionary::fromString(summation + "transportVelocity: { backgroundPressure: 1000 }\n", "s"));
+    const auto s =
+        parseSphSchemes(Dictionary::fromString(summation + "transportVelocity: { backgroundPressure: 1000 }\n", "s"));
     EXPECT_EQ(s.transportBackgroundPressure, 1000.0);
     EXPECT_EQ(parseSphSchemes(Dictionary::fromString(summation, "s")).transportBackgroundPressure, 0.0);
 
@@ -135,8 +145,8 @@ TEST(Dictionary, TransportVelocityNeedsSummationAndAPositivePressure)
     EXPECT_EQ(e.key(), "transportVelocity.backgroundPresure");
     EXPECT_NE(std::string(e.what()).find("did you mean 'backgroundPressure'"), std::string::npos);
     e = errorOf([] {
-        parseSphSchemes(Dictionary::fromString("kernel: { type: quinticSpline }\ntransportVelocity: { backgroundPressure: 1 }\n",
-                                               "system/sphSchemes"));
+        parseSphSchemes(Dictionary::fromString(
+            "kernel: { type: quinticSpline }\ntransportVelocity: { backgroundPressure: 1 }\n", "system/sphSchemes"));
     });
     EXPECT_EQ(e.file(), "system/sphSchemes");
     EXPECT_EQ(e.line(), 2);
@@ -169,7 +179,8 @@ TEST(Dictionary, OverridesReplaceNestedEntries)
 
 TEST(Dictionary, PhysicalPropertiesNeedOneViscosity)
 {
-    const auto e = errorOf([] { parsePhysicalProperties(Dictionary::fromString("rho0: 1000\nnu: 1e-6\nmu: 1e-3\nc0: 10\n", "p")); });
+    const auto e = errorOf(
+        [] { parsePhysicalProperties(Dictionary::fromString("rho0: 1000\nnu: 1e-6\nmu: 1e-3\nc0: 10\n", "p")); });
     EXPECT_EQ(e.key(), "mu");
     const auto p = parsePhysicalProperties(Dictionary::fromString("rho0: 1000\nmu: 1e-3\nc0: 10\n", "p"));
     EXPECT_NEAR(p.nu, 1e-6, 1e-18);

@@ -1,5 +1,5 @@
-#include "core/InputError.hpp"
 #include "case/ParticleDict.hpp"
+#include "core/InputError.hpp"
 
 #include <gtest/gtest.h>
 
@@ -73,10 +73,11 @@ TEST(ParticleDict, ReadsTheDamBreakWithDefaults)
 
 TEST(ParticleDict, KeepsTheOrderOfTheFile)
 {
-    const marea::ParticleSettings s = parse("dx: 0.1\nregions:\n"
-                                            "  zeta:  { type: fluid, shape: circle, centre: (0 0), radius: 1 }\n"
-                                            "  alpha: { type: fluid, shape: box, min: [0, 0], max: [1, 1] }\n"
-                                            "  mid:   { type: wall, shape: box, min: (0 0), max: (2 2), sides: [left, bottom], layers: 2 }\n");
+    const marea::ParticleSettings s =
+        parse("dx: 0.1\nregions:\n"
+              "  zeta:  { type: fluid, shape: circle, centre: (0 0), radius: 1 }\n"
+              "  alpha: { type: fluid, shape: box, min: [0, 0], max: [1, 1] }\n"
+              "  mid:   { type: wall, shape: box, min: (0 0), max: (2 2), sides: [left, bottom], layers: 2 }\n");
     ASSERT_EQ(s.regions.size(), 3u);
     EXPECT_EQ(s.regions[0].name, "zeta");
     EXPECT_EQ(s.regions[1].name, "alpha");
@@ -101,7 +102,8 @@ TEST(ParticleDict, ReadsPolygonsInBothNotations)
 
 TEST(ParticleDict, NegativeDxNamesKeyAndLine)
 {
-    const marea::InputError e = errorOf("hdx: 1.3\ndx: -0.01\nregions: { w: { type: fluid, shape: box, min: (0 0), max: (1 1) } }\n");
+    const marea::InputError e =
+        errorOf("hdx: 1.3\ndx: -0.01\nregions: { w: { type: fluid, shape: box, min: (0 0), max: (1 1) } }\n");
     EXPECT_EQ(e.file(), "system/particleDict");
     EXPECT_EQ(e.key(), "dx");
     EXPECT_EQ(e.line(), 2);
@@ -125,13 +127,14 @@ TEST(ParticleDict, UnknownShapeListsTheValidOnes)
 
 TEST(ParticleDict, UnknownKeySuggestsTheNearest)
 {
-    const marea::InputError top = errorOf("dx: 0.1\nhdxx: 1.3\nregions: { w: { type: fluid, shape: box, min: (0 0), max: (1 1) } }\n");
+    const marea::InputError top =
+        errorOf("dx: 0.1\nhdxx: 1.3\nregions: { w: { type: fluid, shape: box, min: (0 0), max: (1 1) } }\n");
     EXPECT_EQ(top.key(), "hdxx");
     EXPECT_EQ(top.line(), 2);
     EXPECT_NE(top.hint().find("did you mean 'hdx'"), std::string::npos) << top.what();
 
-    const marea::InputError inRegion =
-        errorOf("dx: 0.1\nregions:\n  w:\n    type: fluid\n    shape: circle\n    centre: (0 0)\n    radius: 1\n    placment: meshNodes\n");
+    const marea::InputError inRegion = errorOf("dx: 0.1\nregions:\n  w:\n    type: fluid\n    shape: circle\n    "
+                                               "centre: (0 0)\n    radius: 1\n    placment: meshNodes\n");
     EXPECT_EQ(inRegion.key(), "regions.w.placment");
     EXPECT_EQ(inRegion.line(), 8);
     EXPECT_NE(inRegion.hint().find("did you mean 'placement'"), std::string::npos) << inRegion.what();
@@ -139,14 +142,16 @@ TEST(ParticleDict, UnknownKeySuggestsTheNearest)
 
 TEST(ParticleDict, MinNotBelowMax)
 {
-    const marea::InputError e = errorOf("dx: 0.1\nregions:\n  w: { type: fluid, shape: box, min: (0 1), max: (1 1) }\n");
+    const marea::InputError e =
+        errorOf("dx: 0.1\nregions:\n  w: { type: fluid, shape: box, min: (0 1), max: (1 1) }\n");
     EXPECT_EQ(e.key(), "regions.w.max");
     EXPECT_NE(e.problem().find("component 1"), std::string::npos) << e.what();
 }
 
 TEST(ParticleDict, WrongNumberOfComponents)
 {
-    const marea::InputError e = errorOf("dx: 0.1\nregions:\n  w: { type: fluid, shape: box, min: (0 0 0), max: (1 1) }\n");
+    const marea::InputError e =
+        errorOf("dx: 0.1\nregions:\n  w: { type: fluid, shape: box, min: (0 0 0), max: (1 1) }\n");
     EXPECT_EQ(e.key(), "regions.w.min");
 }
 
@@ -154,15 +159,15 @@ TEST(ParticleDict, EmptyRegionsAndNoFluid)
 {
     EXPECT_EQ(errorOf("dx: 0.1\nregions: {}\n").key(), "regions");
     EXPECT_EQ(errorOf("dx: 0.1\n").key(), "regions");
-    const marea::InputError noFluid = errorOf("dx: 0.1\nregions:\n  tank: { type: wall, shape: box, min: (0 0), max: (1 1) }\n");
+    const marea::InputError noFluid =
+        errorOf("dx: 0.1\nregions:\n  tank: { type: wall, shape: box, min: (0 0), max: (1 1) }\n");
     EXPECT_EQ(noFluid.key(), "regions");
     EXPECT_NE(noFluid.problem().find("fluid"), std::string::npos);
 }
 
 TEST(ParticleDict, ShapeOrGroupButNotBoth)
 {
-    EXPECT_NE(errorOf("dx: 0.1\nregions:\n  w: { type: fluid }\n").problem().find("either 'shape'"),
-              std::string::npos);
+    EXPECT_NE(errorOf("dx: 0.1\nregions:\n  w: { type: fluid }\n").problem().find("either 'shape'"), std::string::npos);
     const marea::InputError noGeometry = errorOf("dx: 0.1\nregions:\n  w: { type: fluid, group: water }\n");
     EXPECT_EQ(noGeometry.key(), "regions.w.group");
     EXPECT_NE(noGeometry.hint().find("geometry"), std::string::npos);
@@ -170,8 +175,9 @@ TEST(ParticleDict, ShapeOrGroupButNotBoth)
 
 TEST(ParticleDict, BadSideSuggestsTheNearest)
 {
-    const marea::InputError e = errorOf("dx: 0.1\nregions:\n  w: { type: fluid, shape: box, min: (0 0), max: (1 1) }\n"
-                                        "  t: { type: wall, shape: box, min: (0 0), max: (1 1), sides: [lefft, top] }\n");
+    const marea::InputError e =
+        errorOf("dx: 0.1\nregions:\n  w: { type: fluid, shape: box, min: (0 0), max: (1 1) }\n"
+                "  t: { type: wall, shape: box, min: (0 0), max: (1 1), sides: [lefft, top] }\n");
     EXPECT_EQ(e.key(), "regions.t.sides");
     EXPECT_NE(e.hint().find("'left'"), std::string::npos) << e.what();
     EXPECT_NE(errorOf("dx: 0.1\nregions:\n  w: { type: fluid, shape: box, min: (0 0), max: (1 1) }\n"
@@ -183,7 +189,8 @@ TEST(ParticleDict, BadSideSuggestsTheNearest)
 
 TEST(ParticleDict, WallKeysOnFluidAreUnknown)
 {
-    const marea::InputError e = errorOf("dx: 0.1\nregions:\n  w: { type: fluid, shape: box, min: (0 0), max: (1 1), layers: 2 }\n");
+    const marea::InputError e =
+        errorOf("dx: 0.1\nregions:\n  w: { type: fluid, shape: box, min: (0 0), max: (1 1), layers: 2 }\n");
     EXPECT_EQ(e.key(), "regions.w.layers");
 }
 
@@ -193,11 +200,13 @@ TEST(ParticleDict, ShapesMustMatchTheDimension)
                   .hint()
                   .find("circle"),
               std::string::npos);
-    EXPECT_EQ(errorOf("dimension: 3\ndx: 0.1\nregions:\n  w: { type: fluid, shape: circle, centre: (0 0 0), radius: 1 }\n")
-                  .key(),
-              "regions.w.shape");
-    EXPECT_EQ(errorOf("dimension: 4\ndx: 0.1\nregions:\n  w: { type: fluid, shape: box, min: (0 0), max: (1 1) }\n").key(),
-              "dimension");
+    EXPECT_EQ(
+        errorOf("dimension: 3\ndx: 0.1\nregions:\n  w: { type: fluid, shape: circle, centre: (0 0 0), radius: 1 }\n")
+            .key(),
+        "regions.w.shape");
+    EXPECT_EQ(
+        errorOf("dimension: 4\ndx: 0.1\nregions:\n  w: { type: fluid, shape: box, min: (0 0), max: (1 1) }\n").key(),
+        "dimension");
 }
 
 TEST(ParticleDict, PolygonNeedsThreeCornersAndArea)
@@ -212,7 +221,8 @@ TEST(ParticleDict, PolygonNeedsThreeCornersAndArea)
 
 TEST(ParticleDict, MissingGeometryFileIsNamed)
 {
-    const fs::path dir = caseWith("missingGeo", "dx: 0.1\ngeometry: tank.geo\nregions:\n  w: { type: fluid, group: water }\n");
+    const fs::path dir =
+        caseWith("missingGeo", "dx: 0.1\ngeometry: tank.geo\nregions:\n  w: { type: fluid, group: water }\n");
     try {
         marea::readParticleDict(dir);
         FAIL() << "expected an InputError";

@@ -11,7 +11,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path freshDir(const std::string &name)
+fs::path freshDir(const std::string& name)
 {
     const fs::path dir = fs::temp_directory_path() / ("marea-test-pvd-" + name);
     fs::remove_all(dir);
@@ -19,7 +19,7 @@ fs::path freshDir(const std::string &name)
     return dir;
 }
 
-std::string readText(const fs::path &file)
+std::string readText(const fs::path& file)
 {
     std::ifstream in(file);
     std::stringstream text;
@@ -27,10 +27,10 @@ std::string readText(const fs::path &file)
     return text.str();
 }
 
-std::string dataSet(const std::string &time, int part, const std::string &file)
+std::string dataSet(const std::string& time, int part, const std::string& file)
 {
-    return "<DataSet timestep=\"" + time + "\" group=\"\" part=\"" + std::to_string(part) +
-           "\" file=\"" + file + "\"/>";
+    return "<DataSet timestep=\"" + time + "\" group=\"\" part=\"" + std::to_string(part) + "\" file=\"" + file +
+           "\"/>";
 }
 
 } // namespace
@@ -90,10 +90,9 @@ TEST(PvdCollection, SurvivesRemoveAndReplace)
 TEST(PvdCollection, ScanRebuildsFromTimeDirectories)
 {
     const fs::path dir = freshDir("scan");
-    auto touch = [&dir](const std::string &time, const std::string &file) {
+    auto touch = [&dir](const std::string& time, const std::string& file) {
         fs::create_directories(dir / time);
-        if (!file.empty())
-            std::ofstream(dir / time / file) << "x";
+        if (!file.empty()) std::ofstream(dir / time / file) << "x";
     };
     touch("0", "U"); // initial fields only: not a write time
     touch("0.1", "fluid.vtp");
@@ -136,7 +135,7 @@ TEST(PvdCollection, UnwritableFolderThrowsWithThePath)
     try {
         pvd.write();
         FAIL() << "expected std::runtime_error";
-    } catch (const std::runtime_error &error) {
+    } catch (const std::runtime_error& error) {
         EXPECT_NE(std::string(error.what()).find("notAFolder"), std::string::npos);
     }
     fs::remove_all(dir);

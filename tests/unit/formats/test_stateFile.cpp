@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path freshDir(const std::string &name)
+fs::path freshDir(const std::string& name)
 {
     const fs::path dir = fs::temp_directory_path() / ("marea-test-state-" + name);
     fs::remove_all(dir);
@@ -46,8 +46,7 @@ marea::StateFileData makeState(int dim, std::size_t n, bool withOptional)
         s.mass.push_back(1000.0 * 0.0342 * 0.0342 + x * 1e-17);
         s.density.push_back(1000.0 + std::sqrt(x));
         s.pressure.push_back(i == 1 ? std::numeric_limits<double>::denorm_min() : -x / 3.0);
-        if (withOptional)
-            s.temperature.push_back(293.15 + x / 9.0);
+        if (withOptional) s.temperature.push_back(293.15 + x / 9.0);
         s.kind.push_back(static_cast<std::uint8_t>(i % 2));
         s.region.push_back(static_cast<std::int32_t>(i % 2));
         s.id.push_back(static_cast<std::int64_t>(n - i) * 1'000'000'007);
@@ -58,12 +57,12 @@ marea::StateFileData makeState(int dim, std::size_t n, bool withOptional)
 }
 
 // Bit for bit, so -0.0 against 0.0 would count as a difference.
-bool sameBits(const std::vector<double> &a, const std::vector<double> &b)
+bool sameBits(const std::vector<double>& a, const std::vector<double>& b)
 {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-void expectSame(const marea::StateFileData &a, const marea::StateFileData &b)
+void expectSame(const marea::StateFileData& a, const marea::StateFileData& b)
 {
     EXPECT_EQ(a.dimension, b.dimension);
     EXPECT_EQ(a.time, b.time);
@@ -87,8 +86,7 @@ void expectSame(const marea::StateFileData &a, const marea::StateFileData &b)
     EXPECT_EQ(a.regionKinds, b.regionKinds);
 }
 
-template <typename T>
-void replaceDataset(const fs::path &file, const char *name, hid_t type, std::vector<T> values)
+template <typename T> void replaceDataset(const fs::path& file, const char* name, hid_t type, std::vector<T> values)
 {
     const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);
@@ -102,12 +100,12 @@ void replaceDataset(const fs::path &file, const char *name, hid_t type, std::vec
     H5Fclose(f);
 }
 
-void expectInputError(const fs::path &file, const std::string &key)
+void expectInputError(const fs::path& file, const std::string& key)
 {
     try {
         (void)marea::readStateFile(file);
         FAIL() << "expected InputError for " << key;
-    } catch (const marea::InputError &error) {
+    } catch (const marea::InputError& error) {
         EXPECT_EQ(error.file(), file.string());
         EXPECT_EQ(error.line(), 0);
         EXPECT_EQ(error.key(), key) << error.what();
@@ -175,8 +173,7 @@ TEST(StateFile, MissingOrForeignFileIsAnInputError)
     expectInputError(dir / "text.h5", "");
 
     // An HDF5 file that is not ours.
-    const hid_t f =
-        H5Fcreate((dir / "other.h5").string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t f = H5Fcreate((dir / "other.h5").string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     H5Fclose(f);
     expectInputError(dir / "other.h5", "format");
     fs::remove_all(dir);
@@ -191,8 +188,7 @@ TEST(StateFile, SizeMismatchNamesTheDataset)
     expectInputError(file, "density");
 
     marea::writeStateFile(file, makeState(2, 100, true));
-    replaceDataset<std::int32_t>(file, "region", H5T_NATIVE_INT32,
-                                 std::vector<std::int32_t>(100, 5));
+    replaceDataset<std::int32_t>(file, "region", H5T_NATIVE_INT32, std::vector<std::int32_t>(100, 5));
     expectInputError(file, "region");
 
     marea::writeStateFile(file, makeState(2, 100, true));
@@ -216,7 +212,7 @@ TEST(StateFile, UnwritablePathThrowsRuntimeError)
     try {
         marea::writeStateFile(dir / "notAFolder" / "state.h5", makeState(2, 10, false));
         FAIL() << "expected std::runtime_error";
-    } catch (const std::runtime_error &error) {
+    } catch (const std::runtime_error& error) {
         EXPECT_NE(std::string(error.what()).find("notAFolder"), std::string::npos);
     }
     auto bad = makeState(2, 10, false);

@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path freshDir(const std::string &name)
+fs::path freshDir(const std::string& name)
 {
     const fs::path dir = fs::temp_directory_path() / ("marea-test-timeDir-" + name);
     fs::remove_all(dir);
@@ -29,7 +29,7 @@ marea::TimeDirectoryData makeContent(std::size_t fluid, std::size_t walls)
     content.fluid.fields = {{"pressure", 1, std::vector<double>(fluid, 1.0), false}};
     content.walls.dimension = 2;
     content.walls.positions.assign(2 * walls, 0.25);
-    auto &s = content.state;
+    auto& s = content.state;
     const std::size_t n = fluid + walls;
     s.position.assign(2 * n, 0.5);
     s.velocity.assign(2 * n, 0.0);
@@ -45,17 +45,17 @@ marea::TimeDirectoryData makeContent(std::size_t fluid, std::size_t walls)
     return content;
 }
 
-std::vector<std::string> namesIn(const fs::path &dir)
+std::vector<std::string> namesIn(const fs::path& dir)
 {
     std::vector<std::string> names;
-    for (const auto &entry : fs::directory_iterator(dir)) {
+    for (const auto& entry : fs::directory_iterator(dir)) {
         names.push_back(entry.path().filename().string());
     }
     std::sort(names.begin(), names.end());
     return names;
 }
 
-std::string readText(const fs::path &file)
+std::string readText(const fs::path& file)
 {
     std::ifstream in(file);
     std::stringstream text;
@@ -71,8 +71,7 @@ TEST(TimeDirectoryWriter, WritesThreeFilesAndNoTemporary)
     marea::TimeDirectoryWriter writer(dir, "dam");
     const fs::path written = writer.write(0.05, "0.05", makeContent(20, 10).view());
     EXPECT_EQ(written, dir / "0.05");
-    EXPECT_EQ(namesIn(dir / "0.05"),
-              (std::vector<std::string>{"fluid.vtp", "state.h5", "walls.vtp"}));
+    EXPECT_EQ(namesIn(dir / "0.05"), (std::vector<std::string>{"fluid.vtp", "state.h5", "walls.vtp"}));
     EXPECT_EQ(namesIn(dir), (std::vector<std::string>{"0.05", "dam.pvd"}));
     const std::string pvd = readText(dir / "dam.pvd");
     EXPECT_NE(pvd.find("file=\"0.05/fluid.vtp\""), std::string::npos);
@@ -113,8 +112,7 @@ TEST(TimeDirectoryWriter, KeepsInitialFieldsOfZero)
     marea::TimeDirectoryWriter writer(dir, "dam");
     writer.write(0, "0", makeContent(5, 5).view());
     writer.write(0, "0", makeContent(6, 5).view()); // again: replaces ours, keeps U
-    EXPECT_EQ(namesIn(dir / "0"),
-              (std::vector<std::string>{"U", "fluid.vtp", "state.h5", "walls.vtp"}));
+    EXPECT_EQ(namesIn(dir / "0"), (std::vector<std::string>{"U", "fluid.vtp", "state.h5", "walls.vtp"}));
     ASSERT_EQ(writer.collection().entries().size(), 1u);
 
     writer.remove("0");

@@ -11,7 +11,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path freshDir(const std::string &name)
+fs::path freshDir(const std::string& name)
 {
     const fs::path dir = fs::temp_directory_path() / ("marea-test-timeName-" + name);
     fs::remove_all(dir);
@@ -48,8 +48,7 @@ TEST(TimeName, RejectsBadInput)
 {
     EXPECT_THROW(marea::timeName(1.0, 0), std::invalid_argument);
     EXPECT_THROW(marea::timeName(1.0, 18), std::invalid_argument);
-    EXPECT_THROW(marea::timeName(std::numeric_limits<double>::quiet_NaN(), 6),
-                 std::invalid_argument);
+    EXPECT_THROW(marea::timeName(std::numeric_limits<double>::quiet_NaN(), 6), std::invalid_argument);
 }
 
 TEST(TimeName, ParseTimeName)
@@ -69,8 +68,8 @@ TEST(TimeName, ParseTimeName)
 TEST(TimeName, ListTimeDirectoriesIgnoresWhatIsNotATime)
 {
     const fs::path dir = freshDir("list");
-    for (const char *name : {"0", "0.1", "0.05", "1e-05", "6.2", "constant", "system",
-                             ".0.15.writing", "0.2.orig", "postProcessing", "inf", "nan"}) {
+    for (const char* name : {"0", "0.1", "0.05", "1e-05", "6.2", "constant", "system", ".0.15.writing", "0.2.orig",
+                             "postProcessing", "inf", "nan"}) {
         fs::create_directory(dir / name);
     }
     std::ofstream(dir / "0.3") << "a file, not a directory\n";

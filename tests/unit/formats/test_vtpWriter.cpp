@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path freshDir(const std::string &name)
+fs::path freshDir(const std::string& name)
 {
     const fs::path dir = fs::temp_directory_path() / ("marea-test-vtp-" + name);
     fs::remove_all(dir);
@@ -52,8 +52,7 @@ marea::VtpContent makeContent(int dim, std::size_t n)
             velocity.values.push_back(value(i, 10 + c));
         }
         pressure.values.push_back(1e5 * value(i, 20));
-        for (int c = 0; c < 3; ++c)
-            stress.values.push_back(value(i, 30 + c));
+        for (int c = 0; c < 3; ++c) stress.values.push_back(value(i, 30 + c));
         id.values.push_back(static_cast<std::int64_t>(1'000'000'000'000 + 7 * i));
     }
     content.fields = {velocity, pressure, stress};
@@ -61,7 +60,7 @@ marea::VtpContent makeContent(int dim, std::size_t n)
     return content;
 }
 
-vtkSmartPointer<vtkPolyData> readBack(const fs::path &file)
+vtkSmartPointer<vtkPolyData> readBack(const fs::path& file)
 {
     vtkNew<vtkXMLPolyDataReader> reader;
     reader->SetFileName(file.string().c_str());
@@ -69,7 +68,7 @@ vtkSmartPointer<vtkPolyData> readBack(const fs::path &file)
     return reader->GetOutput();
 }
 
-std::string readText(const fs::path &file)
+std::string readText(const fs::path& file)
 {
     std::ifstream in(file, std::ios::binary);
     std::stringstream text;
@@ -103,18 +102,18 @@ void expectRoundTrip(int dim, std::size_t n = 1000)
     for (vtkIdType i = 0; i < static_cast<vtkIdType>(n); i += 97) {
         EXPECT_EQ(poly->GetCellType(i), VTK_VERTEX);
         vtkIdType count = 0;
-        const vtkIdType *ids = nullptr;
+        const vtkIdType* ids = nullptr;
         poly->GetVerts()->GetCellAtId(i, count, ids);
         ASSERT_EQ(count, 1);
         EXPECT_EQ(ids[0], i);
     }
 
-    vtkPointData *data = poly->GetPointData();
+    vtkPointData* data = poly->GetPointData();
     EXPECT_EQ(data->GetNumberOfArrays(), 4);
-    vtkDataArray *velocity = data->GetArray("velocity");
-    vtkDataArray *pressure = data->GetArray("pressure");
-    vtkDataArray *stress = data->GetArray("stress");
-    vtkDataArray *id = data->GetArray("id");
+    vtkDataArray* velocity = data->GetArray("velocity");
+    vtkDataArray* pressure = data->GetArray("pressure");
+    vtkDataArray* stress = data->GetArray("stress");
+    vtkDataArray* id = data->GetArray("id");
     ASSERT_TRUE(velocity && pressure && stress && id);
     EXPECT_EQ(velocity->GetNumberOfComponents(), 3);
     EXPECT_EQ(pressure->GetNumberOfComponents(), 1);
@@ -188,8 +187,8 @@ TEST(VtpWriter, CompressionLevelsGiveTheSameData)
     const auto fast = readBack(dir / "fast.vtp");
     const auto small = readBack(dir / "small.vtp");
     ASSERT_EQ(fast->GetNumberOfPoints(), small->GetNumberOfPoints());
-    vtkDataArray *a = fast->GetPointData()->GetArray("pressure");
-    vtkDataArray *b = small->GetPointData()->GetArray("pressure");
+    vtkDataArray* a = fast->GetPointData()->GetArray("pressure");
+    vtkDataArray* b = small->GetPointData()->GetArray("pressure");
     for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i) {
         ASSERT_EQ(a->GetComponent(i, 0), b->GetComponent(i, 0));
     }
@@ -205,7 +204,7 @@ TEST(VtpWriter, UnwritablePathThrowsWithPathAndReason)
     try {
         marea::writeVtp(file, makeContent(2, 10));
         FAIL() << "expected std::runtime_error";
-    } catch (const std::runtime_error &error) {
+    } catch (const std::runtime_error& error) {
         const std::string message = error.what();
         EXPECT_NE(message.find(file.string()), std::string::npos) << message;
         EXPECT_NE(message.find("Not a directory"), std::string::npos) << message;
@@ -213,9 +212,8 @@ TEST(VtpWriter, UnwritablePathThrowsWithPathAndReason)
     try {
         marea::writeVtp(dir / "missing" / "fluid.vtp", makeContent(2, 10));
         FAIL() << "expected std::runtime_error";
-    } catch (const std::runtime_error &error) {
-        EXPECT_NE(std::string(error.what()).find("No such file or directory"), std::string::npos)
-            << error.what();
+    } catch (const std::runtime_error& error) {
+        EXPECT_NE(std::string(error.what()).find("No such file or directory"), std::string::npos) << error.what();
     }
     fs::remove_all(dir);
 }

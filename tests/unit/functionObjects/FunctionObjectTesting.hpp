@@ -1,9 +1,9 @@
 #pragma once
 // What the function-object tests share: controlDict entries read the way the solver reads
 // them, a temporary case folder, and the rows of a .dat file.
-#include "functionObjects/FunctionObjects.hpp"
 #include "case/ControlDict.hpp"
 #include "core/InputError.hpp"
+#include "functionObjects/FunctionObjects.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <gtest/gtest.h>
@@ -19,7 +19,7 @@
 namespace marea::testing {
 
 // entries: the YAML under "functions:", indented by two spaces.
-inline std::vector<FunctionObjectSettings> functionsOf(const std::string &entries)
+inline std::vector<FunctionObjectSettings> functionsOf(const std::string& entries)
 {
     const std::string text = "application: wcsph\n"
                              "endTime: 1\n"
@@ -30,11 +30,11 @@ inline std::vector<FunctionObjectSettings> functionsOf(const std::string &entrie
     return parseControlDict(Dictionary::fromString(text, "system/controlDict")).functions;
 }
 
-inline InputError errorOf(const std::function<void()> &f)
+inline InputError errorOf(const std::function<void()>& f)
 {
     try {
         f();
-    } catch (const InputError &e) {
+    } catch (const InputError& e) {
         return e;
     }
     ADD_FAILURE() << "no InputError was thrown";
@@ -51,9 +51,9 @@ public:
         std::filesystem::create_directories(path_);
     }
     ~TempCase() { std::filesystem::remove_all(path_); }
-    TempCase(const TempCase &) = delete;
-    TempCase &operator=(const TempCase &) = delete;
-    const std::filesystem::path &path() const { return path_; }
+    TempCase(const TempCase&) = delete;
+    TempCase& operator=(const TempCase&) = delete;
+    const std::filesystem::path& path() const { return path_; }
 
 private:
     std::filesystem::path path_;
@@ -64,7 +64,7 @@ struct DatContent {
     std::vector<std::vector<double>> rows;
 };
 
-inline DatContent readDat(const std::filesystem::path &file)
+inline DatContent readDat(const std::filesystem::path& file)
 {
     DatContent out;
     std::ifstream in(file);
@@ -78,8 +78,7 @@ inline DatContent readDat(const std::filesystem::path &file)
         std::istringstream words(line);
         std::vector<double> row;
         std::string word;
-        while (words >> word)
-            row.push_back(std::stod(word));
+        while (words >> word) row.push_back(std::stod(word));
         out.rows.push_back(row);
     }
     return out;
@@ -87,14 +86,12 @@ inline DatContent readDat(const std::filesystem::path &file)
 
 inline std::vector<Region> waterAndTank()
 {
-    return {
-        {"water", ParticleKind::fluid}, {"tank", ParticleKind::wall}, {"oil", ParticleKind::fluid}};
+    return {{"water", ParticleKind::fluid}, {"tank", ParticleKind::wall}, {"oil", ParticleKind::fluid}};
 }
 
 // A particle set of the given fluid and wall positions, every field uniform.
 template <int Dim>
-ParticleSet<Dim> particlesAt(const std::vector<Vector<Dim>> &fluid,
-                             const std::vector<Vector<Dim>> &walls = {})
+ParticleSet<Dim> particlesAt(const std::vector<Vector<Dim>>& fluid, const std::vector<Vector<Dim>>& walls = {})
 {
     ParticleSet<Dim> p;
     p.regions = waterAndTank();
@@ -108,11 +105,9 @@ ParticleSet<Dim> particlesAt(const std::vector<Vector<Dim>> &fluid,
     p.density.assign(n, 1000.0);
     p.pressure.assign(n, 0.0);
     p.region.assign(n, 0);
-    for (std::size_t i = fluid.size(); i < n; ++i)
-        p.region[i] = 1;
+    for (std::size_t i = fluid.size(); i < n; ++i) p.region[i] = 1;
     p.id.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-        p.id[i] = static_cast<std::int64_t>(i);
+    for (std::size_t i = 0; i < n; ++i) p.id[i] = static_cast<std::int64_t>(i);
     p.dx = 0.1;
     p.h = 0.1333;
     return p;
@@ -120,21 +115,18 @@ ParticleSet<Dim> particlesAt(const std::vector<Vector<Dim>> &fluid,
 
 // Builds the entries in a fresh case, executes them once at time 0 and returns the values
 // of the one line each wrote (time excluded), entry after entry.
-template <int Dim>
-std::vector<double> sampleOnce(const std::string &entries, const ParticleSet<Dim> &particles)
+template <int Dim> std::vector<double> sampleOnce(const std::string& entries, const ParticleSet<Dim>& particles)
 {
     TempCase tempCase;
     const auto settings = functionsOf(entries);
     auto objects = makeFunctionObjects<Dim>(settings, tempCase.path(), 0.0, particles.regions);
     std::vector<double> values;
-    for (auto &object : objects) {
+    for (auto& object : objects) {
         object->execute(particles, 0.0, 0);
         object->finish();
-        const auto dat = readDat(tempCase.path() / "postProcessing" / object->name() / "0" /
-                                 (object->name() + ".dat"));
+        const auto dat = readDat(tempCase.path() / "postProcessing" / object->name() / "0" / (object->name() + ".dat"));
         EXPECT_EQ(dat.rows.size(), 1u);
-        if (dat.rows.empty())
-            continue;
+        if (dat.rows.empty()) continue;
         values.insert(values.end(), dat.rows[0].begin() + 1, dat.rows[0].end());
     }
     return values;

@@ -15,9 +15,8 @@ ParticleSet<2> damBreakLike()
 {
     // A collapsing column: fluid along the floor, one splash ahead and high, one particle of
     // another fluid region further on, and a wall particle furthest of all (never counts).
-    auto p = particlesAt<2>(
-        {V2(0.05, 0.05), V2(0.05, 0.9), V2(0.5, 0.05), V2(1.2, 0.1), V2(1.9, 0.8), V2(2.5, 0.05)},
-        {V2(3.0, 0.0)});
+    auto p = particlesAt<2>({V2(0.05, 0.05), V2(0.05, 0.9), V2(0.5, 0.05), V2(1.2, 0.1), V2(1.9, 0.8), V2(2.5, 0.05)},
+                            {V2(3.0, 0.0)});
     p.region[5] = 2; // oil
     return p;
 }
@@ -33,10 +32,9 @@ TEST(SurgeFront, MaxAlongDirectionOverAllFluid)
 
 TEST(SurgeFront, RegionOriginAndMaxHeight)
 {
-    const auto v = sampleOnce<2>(
-        "  front: { type: surgeFront, region: water, origin: (0.05 0), maxHeight: 0.5 }\n"
-        "  back:  { type: surgeFront, direction: (-2 0) }\n",
-        damBreakLike());
+    const auto v = sampleOnce<2>("  front: { type: surgeFront, region: water, origin: (0.05 0), maxHeight: 0.5 }\n"
+                                 "  back:  { type: surgeFront, direction: (-2 0) }\n",
+                                 damBreakLike());
     ASSERT_EQ(v.size(), 2u);
     EXPECT_DOUBLE_EQ(v[0], 1.2 - 0.05); // the splash at y 0.8 and the oil do not count
     EXPECT_DOUBLE_EQ(v[1], -0.05);      // normalised direction: the rear edge, x = 0.05
@@ -53,19 +51,17 @@ TEST(SurgeFront, ThreeDimensions)
 {
     using V3 = Vector<3>;
     auto p = particlesAt<3>({V3(0.1, 0.2, 0.0), V3(0.4, 0.9, 0.1), V3(0.3, 0.1, 2.0)});
-    const auto v =
-        sampleOnce<3>("  f: { type: surgeFront, direction: (0 1 0), maxHeight: 1 }\n", p);
+    const auto v = sampleOnce<3>("  f: { type: surgeFront, direction: (0 1 0), maxHeight: 1 }\n", p);
     ASSERT_EQ(v.size(), 1u);
     EXPECT_DOUBLE_EQ(v[0], 0.9);
 }
 
 TEST(ColumnHeight, HighestFluidInBand)
 {
-    const auto v =
-        sampleOnce<2>("  H:    { type: columnHeight, band: { max: (0.1 10) } }\n"
-                      "  all:  { type: columnHeight }\n"
-                      "  none: { type: columnHeight, band: { min: (5 0), max: (6 1) } }\n",
-                      damBreakLike());
+    const auto v = sampleOnce<2>("  H:    { type: columnHeight, band: { max: (0.1 10) } }\n"
+                                 "  all:  { type: columnHeight }\n"
+                                 "  none: { type: columnHeight, band: { min: (5 0), max: (6 1) } }\n",
+                                 damBreakLike());
     ASSERT_EQ(v.size(), 3u);
     EXPECT_DOUBLE_EQ(v[0], 0.9);
     EXPECT_DOUBLE_EQ(v[1], 0.9);
@@ -74,9 +70,8 @@ TEST(ColumnHeight, HighestFluidInBand)
 
 TEST(ColumnHeight, AxisIsNormalised)
 {
-    const auto v = sampleOnce<2>(
-        "  h: { type: columnHeight, axis: (0 -3), band: { min: (0.4 0), max: (2 1) } }\n",
-        damBreakLike());
+    const auto v = sampleOnce<2>("  h: { type: columnHeight, axis: (0 -3), band: { min: (0.4 0), max: (2 1) } }\n",
+                                 damBreakLike());
     ASSERT_EQ(v.size(), 1u);
     EXPECT_DOUBLE_EQ(v[0], -0.05); // lowest fluid in the band, as a height along -y
 }
@@ -93,8 +88,7 @@ TEST(Ellipse, LatticeClippedToRotatedEllipse)
         for (int j = -250; j <= 250; ++j) {
             const V2 r((i + 0.5) * dx, (j + 0.5) * dx);
             const double u = r.dot(major) / a, w = r.dot(minor) / b;
-            if (u * u + w * w <= 1.0)
-                fluid.push_back(centre + r);
+            if (u * u + w * w <= 1.0) fluid.push_back(centre + r);
         }
     auto p = particlesAt<2>(fluid);
     p.dx = dx;
@@ -114,8 +108,7 @@ TEST(Ellipse, CircleOfUnitRadiusHasEqualAxes)
     for (int i = -60; i <= 60; ++i)
         for (int j = -60; j <= 60; ++j) {
             const V2 r((i + 0.5) * dx, (j + 0.5) * dx);
-            if (r.norm() <= 1.0)
-                fluid.push_back(r);
+            if (r.norm() <= 1.0) fluid.push_back(r);
         }
     auto p = particlesAt<2>(fluid);
     p.dx = dx;
@@ -160,8 +153,7 @@ TEST(Probes, UniformFieldAtAParticle)
 {
     std::vector<V2> fluid;
     for (int i = 0; i < 10; ++i)
-        for (int j = 0; j < 10; ++j)
-            fluid.push_back(V2(0.1 * i, 0.1 * j));
+        for (int j = 0; j < 10; ++j) fluid.push_back(V2(0.1 * i, 0.1 * j));
     auto p = particlesAt<2>(fluid);
     p.pressure.assign(p.size(), 1234.5);
     p.density.assign(p.size(), 1002.25);
@@ -178,8 +170,7 @@ TEST(Probes, UniformFieldAtAParticle)
         EXPECT_DOUBLE_EQ(v[5 * k + 3], 1002.25);
         EXPECT_DOUBLE_EQ(v[5 * k + 4], 293.15);
     }
-    for (int c = 10; c < 15; ++c)
-        EXPECT_TRUE(std::isnan(v[c])) << c; // far from the fluid
+    for (int c = 10; c < 15; ++c) EXPECT_TRUE(std::isnan(v[c])) << c; // far from the fluid
 }
 
 TEST(Probes, ShepardOfALinearFieldBetweenTwoParticles)

@@ -13,17 +13,16 @@ namespace {
 
 using V2 = Vector<2>;
 
-bool mentions(const std::string &text, const std::string &word)
+bool mentions(const std::string& text, const std::string& word)
 {
     return text.find(word) != std::string::npos;
 }
 
-template <int Dim> InputError makeError(const std::string &entries)
+template <int Dim> InputError makeError(const std::string& entries)
 {
     TempCase tempCase;
-    const auto e = errorOf([&] {
-        makeFunctionObjects<Dim>(functionsOf(entries), tempCase.path(), 0.0, waterAndTank());
-    });
+    const auto e =
+        errorOf([&] { makeFunctionObjects<Dim>(functionsOf(entries), tempCase.path(), 0.0, waterAndTank()); });
     EXPECT_FALSE(std::filesystem::exists(tempCase.path() / "postProcessing"))
         << "a case that failed validation wrote output";
     return e;
@@ -39,8 +38,7 @@ TEST(FunctionObjects, UnknownTypeListsTheValidOnes)
     EXPECT_EQ(e.file(), "system/controlDict");
     EXPECT_EQ(e.line(), 8);
     EXPECT_EQ(e.key(), "functions.stats.type");
-    for (const auto &type : functionObjectTypes())
-        EXPECT_TRUE(mentions(e.what(), type)) << e.what();
+    for (const auto& type : functionObjectTypes()) EXPECT_TRUE(mentions(e.what(), type)) << e.what();
     EXPECT_TRUE(mentions(e.what(), "did you mean 'fieldStatistics'")) << e.what();
 }
 
@@ -62,38 +60,28 @@ TEST(FunctionObjects, EllipseIsTwoDimensionalOnly)
     EXPECT_TRUE(mentions(e.problem(), "2D")) << e.what();
     // The same entry is fine in 2D.
     TempCase tempCase;
-    EXPECT_EQ(makeFunctionObjects<2>(functionsOf("  patch: { type: ellipse }\n"), tempCase.path(),
-                                     0.0, waterAndTank())
+    EXPECT_EQ(makeFunctionObjects<2>(functionsOf("  patch: { type: ellipse }\n"), tempCase.path(), 0.0, waterAndTank())
                   .size(),
               1u);
 }
 
 TEST(FunctionObjects, BadValuesNameTheirKey)
 {
-    EXPECT_EQ(makeError<2>("  f: { type: surgeFront, direction: (0 0) }\n").key(),
-              "functions.f.direction");
-    EXPECT_EQ(makeError<2>("  f: { type: surgeFront, direction: (1 0 0) }\n").key(),
-              "functions.f.direction");
-    EXPECT_EQ(makeError<2>("  f: { type: surgeFront, region: tank }\n").key(),
-              "functions.f.region");
+    EXPECT_EQ(makeError<2>("  f: { type: surgeFront, direction: (0 0) }\n").key(), "functions.f.direction");
+    EXPECT_EQ(makeError<2>("  f: { type: surgeFront, direction: (1 0 0) }\n").key(), "functions.f.direction");
+    EXPECT_EQ(makeError<2>("  f: { type: surgeFront, region: tank }\n").key(), "functions.f.region");
     const auto noRegion = makeError<2>("  f: { type: surgeFront, region: watr }\n");
     EXPECT_EQ(noRegion.key(), "functions.f.region");
     EXPECT_TRUE(mentions(noRegion.what(), "did you mean 'water'")) << noRegion.what();
-    EXPECT_EQ(makeError<2>("  f: { type: fieldStatistics, writeInterval: -1 }\n").key(),
-              "functions.f.writeInterval");
+    EXPECT_EQ(makeError<2>("  f: { type: fieldStatistics, writeInterval: -1 }\n").key(), "functions.f.writeInterval");
     EXPECT_EQ(makeError<2>("  f: { type: columnHeight, band: { min: (1 0), max: (0 1) } }\n").key(),
               "functions.f.band.max");
-    EXPECT_EQ(makeError<2>("  f: { type: columnHeight, band: { mni: (1 0) } }\n").key(),
-              "functions.f.band.mni");
+    EXPECT_EQ(makeError<2>("  f: { type: columnHeight, band: { mni: (1 0) } }\n").key(), "functions.f.band.mni");
     EXPECT_EQ(makeError<2>("  f: { type: probes, fields: [p] }\n").key(), "functions.f.points");
-    EXPECT_EQ(makeError<2>("  f: { type: probes, points: [(0 0 1)], fields: [p] }\n").key(),
-              "functions.f.points");
-    EXPECT_EQ(makeError<2>("  f: { type: probes, points: [[0, 0]], fields: [p] }\n").key(),
-              "functions.f.points");
-    EXPECT_EQ(makeError<2>("  f: { type: probes, points: [(0 0)], fields: [p, Q] }\n").key(),
-              "functions.f.fields");
-    EXPECT_EQ(makeError<2>("  f: { type: probes, points: [(0 0)], fields: [p, p] }\n").key(),
-              "functions.f.fields");
+    EXPECT_EQ(makeError<2>("  f: { type: probes, points: [(0 0 1)], fields: [p] }\n").key(), "functions.f.points");
+    EXPECT_EQ(makeError<2>("  f: { type: probes, points: [[0, 0]], fields: [p] }\n").key(), "functions.f.points");
+    EXPECT_EQ(makeError<2>("  f: { type: probes, points: [(0 0)], fields: [p, Q] }\n").key(), "functions.f.fields");
+    EXPECT_EQ(makeError<2>("  f: { type: probes, points: [(0 0)], fields: [p, p] }\n").key(), "functions.f.fields");
 }
 
 TEST(FunctionObjects, ABadEntryAfterGoodOnesWritesNothing)
@@ -113,15 +101,13 @@ TEST(FunctionObjects, NameMustBeAFolderName)
 
 TEST(FunctionObjects, ProbePointSpellings)
 {
-    for (const std::string points :
-         {"[(0.5 0.1), (1 0.2)]", "[(0.5, 0.1), (1, 0.2)]", "\"(0.5 0.1) (1 0.2)\"",
-          "[0.5, 0.1, 1, 0.2]", "\n      - (0.5 0.1)\n      - (1 0.2)"}) {
+    for (const std::string points : {"[(0.5 0.1), (1 0.2)]", "[(0.5, 0.1), (1, 0.2)]", "\"(0.5 0.1) (1 0.2)\"",
+                                     "[0.5, 0.1, 1, 0.2]", "\n      - (0.5 0.1)\n      - (1 0.2)"}) {
         TempCase tempCase;
         auto objects = makeFunctionObjects<2>(
-            functionsOf("  probe:\n    type: probes\n    fields: [p]\n    points: " + points +
-                        "\n"),
-            tempCase.path(), 0.0, waterAndTank());
-        const auto &probes = dynamic_cast<const Probes<2> &>(*objects.at(0));
+            functionsOf("  probe:\n    type: probes\n    fields: [p]\n    points: " + points + "\n"), tempCase.path(),
+            0.0, waterAndTank());
+        const auto& probes = dynamic_cast<const Probes<2>&>(*objects.at(0));
         ASSERT_EQ(probes.points().size(), 2u) << points;
         EXPECT_EQ(probes.points()[0], V2(0.5, 0.1)) << points;
         EXPECT_EQ(probes.points()[1], V2(1, 0.2)) << points;
@@ -131,19 +117,17 @@ TEST(FunctionObjects, ProbePointSpellings)
 TEST(FunctionObjects, FileHasHeaderAndOneLinePerExecute)
 {
     TempCase tempCase;
-    auto objects = makeFunctionObjects<2>(
-        functionsOf("  front: { type: surgeFront, direction: (1 0) }\n"
-                    "  probe: { type: probes, points: [(0.5 0.1)], fields: [p, U] }\n"),
-        tempCase.path(), 0.0, waterAndTank());
+    auto objects =
+        makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront, direction: (1 0) }\n"
+                                           "  probe: { type: probes, points: [(0.5 0.1)], fields: [p, U] }\n"),
+                               tempCase.path(), 0.0, waterAndTank());
     ASSERT_EQ(objects.size(), 2u);
     auto p = particlesAt<2>({V2(0.5, 0.1)});
     for (int step = 0; step < 4; ++step) {
         p.position[0].x() = 0.5 + 0.25 * step;
-        for (auto &object : objects)
-            object->execute(p, 0.001 * step, step);
+        for (auto& object : objects) object->execute(p, 0.001 * step, step);
     }
-    for (auto &object : objects)
-        object->finish();
+    for (auto& object : objects) object->finish();
 
     const auto front = readDat(tempCase.path() / "postProcessing/front/0/front.dat");
     ASSERT_EQ(front.rows.size(), 4u);
@@ -153,8 +137,7 @@ TEST(FunctionObjects, FileHasHeaderAndOneLinePerExecute)
         EXPECT_EQ(front.rows[step][1], 0.5 + 0.25 * step);
     }
     std::string header;
-    for (const auto &line : front.header)
-        header += line + "\n";
+    for (const auto& line : front.header) header += line + "\n";
     EXPECT_TRUE(mentions(header, "front")) << header;
     EXPECT_TRUE(mentions(header, "surgeFront")) << header;
     EXPECT_TRUE(mentions(header, "direction: (1 0)")) << header;
@@ -171,33 +154,29 @@ TEST(FunctionObjects, FileHasHeaderAndOneLinePerExecute)
 TEST(FunctionObjects, FullPrecisionColumns)
 {
     TempCase tempCase;
-    auto objects = makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront }\n"),
-                                          tempCase.path(), 0.0, waterAndTank());
+    auto objects =
+        makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront }\n"), tempCase.path(), 0.0, waterAndTank());
     const auto p = particlesAt<2>({V2(1.0 / 3.0, 0.0)});
     objects[0]->execute(p, 0.123456789012, 1);
     objects[0]->finish();
     std::ifstream in(tempCase.path() / "postProcessing/front/0/front.dat");
     std::string line, last;
-    while (std::getline(in, line))
-        last = line;
+    while (std::getline(in, line)) last = line;
     EXPECT_EQ(last, "0.123456789\t0.3333333333");
 }
 
 TEST(FunctionObjects, WriteIntervalOnMultiplesOfItself)
 {
     TempCase tempCase;
-    auto objects =
-        makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront, writeInterval: 0.1 }\n"),
-                               tempCase.path(), 0.0, waterAndTank());
+    auto objects = makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront, writeInterval: 0.1 }\n"),
+                                          tempCase.path(), 0.0, waterAndTank());
     const auto p = particlesAt<2>({V2(1, 0)});
     // The start, then the first step at or past each multiple of 0.1.
-    for (int step = 0; step <= 13; ++step)
-        objects[0]->execute(p, 0.03 * step, step);
+    for (int step = 0; step <= 13; ++step) objects[0]->execute(p, 0.03 * step, step);
     objects[0]->finish();
     const auto dat = readDat(tempCase.path() / "postProcessing/front/0/front.dat");
     std::vector<double> times;
-    for (const auto &row : dat.rows)
-        times.push_back(row[0]);
+    for (const auto& row : dat.rows) times.push_back(row[0]);
     ASSERT_EQ(times.size(), 4u);
     EXPECT_DOUBLE_EQ(times[0], 0.0);
     EXPECT_DOUBLE_EQ(times[1], 0.12);
@@ -226,8 +205,8 @@ TEST(FunctionObjects, RestartWritesANewStartTimeFolder)
 TEST(FunctionObjects, LinesAreOnDiskBeforeFinish)
 {
     TempCase tempCase;
-    auto objects = makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront }\n"),
-                                          tempCase.path(), 0.0, waterAndTank());
+    auto objects =
+        makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront }\n"), tempCase.path(), 0.0, waterAndTank());
     objects[0]->execute(particlesAt<2>({V2(1, 0)}), 0.0, 0);
     EXPECT_EQ(readDat(tempCase.path() / "postProcessing/front/0/front.dat").rows.size(), 1u);
 }
@@ -246,6 +225,6 @@ TEST(FunctionObjects, StartTimeNames)
 TEST(FunctionObjects, RegistryNamesEveryType)
 {
     const auto types = functionObjectTypes();
-    for (const char *type : {"surgeFront", "columnHeight", "ellipse", "fieldStatistics", "probes"})
+    for (const char* type : {"surgeFront", "columnHeight", "ellipse", "fieldStatistics", "probes"})
         EXPECT_NE(std::find(types.begin(), types.end(), type), types.end()) << type;
 }

@@ -1,12 +1,12 @@
 // The three inside tests agree: the analytic one of the built-in shapes (the fast path),
 // gmsh's isInside on OpenCASCADE surfaces (through parametric coordinates), and the
 // boundary-polygon test used for the surfaces of .geo files.
+#include "case/ParticleDict.hpp"
 #include "geometry/AnalyticShape.hpp"
 #include "geometry/GmshInside.hpp"
 #include "geometry/GmshModel.hpp"
 #include "geometry/GmshSession.hpp"
 #include "geometry/SurfaceOutline.hpp"
-#include "case/ParticleDict.hpp"
 
 #include <gtest/gtest.h>
 
@@ -39,7 +39,8 @@ double distanceToSegment(const Point& p, double ax, double ay, double bx, double
 // Distance of p to the shape's boundary, to leave out points where rounding may decide.
 double boundaryDistance(const marea::RegionSettings& r, const Point& p)
 {
-    if (r.shape == marea::RegionShape::circle) return std::fabs(std::hypot(p[0] - r.centre[0], p[1] - r.centre[1]) - r.radius);
+    if (r.shape == marea::RegionShape::circle)
+        return std::fabs(std::hypot(p[0] - r.centre[0], p[1] - r.centre[1]) - r.radius);
     std::vector<std::array<double, 2>> corners = r.points;
     if (r.shape == marea::RegionShape::box)
         corners = {{r.min[0], r.min[1]}, {r.max[0], r.min[1]}, {r.max[0], r.max[1]}, {r.min[0], r.max[1]}};
@@ -88,11 +89,12 @@ TEST_P(InsideTests, AnalyticGmshAndOutlineAgree)
     gmsh::model::remove();
 }
 
-INSTANTIATE_TEST_SUITE_P(BuiltInShapes, InsideTests,
-                         ::testing::Values("{ type: fluid, shape: box, min: (0.2 -1), max: (1.3 2) }",
-                                           "{ type: fluid, shape: circle, centre: (5 0.5), radius: 0.7 }",
-                                           "{ type: fluid, shape: polygon, points: [(10 0), (12 0), (10 2)] }",
-                                           "{ type: fluid, shape: polygon, points: [(0 0), (2 0), (2 2), (1 0.5), (0 2)] }"));
+INSTANTIATE_TEST_SUITE_P(
+    BuiltInShapes, InsideTests,
+    ::testing::Values("{ type: fluid, shape: box, min: (0.2 -1), max: (1.3 2) }",
+                      "{ type: fluid, shape: circle, centre: (5 0.5), radius: 0.7 }",
+                      "{ type: fluid, shape: polygon, points: [(10 0), (12 0), (10 2)] }",
+                      "{ type: fluid, shape: polygon, points: [(0 0), (2 0), (2 2), (1 0.5), (0 2)] }"));
 
 // Surfaces of the built-in .geo kernel, where gmsh 4.8's isInside cannot be trusted: the
 // outline still counts the area right, holes included.
@@ -113,8 +115,7 @@ Plane Surface(1) = {1, 2};
     const double step = 0.01;
     std::size_t inside = 0;
     for (int i = 0; i < 400; ++i)
-        for (int j = 0; j < 300; ++j)
-            inside += outline.contains({(i + 0.5) * step, (j + 0.5) * step, 0.0});
+        for (int j = 0; j < 300; ++j) inside += outline.contains({(i + 0.5) * step, (j + 0.5) * step, 0.0});
     const double area = 12.0 - M_PI;
     EXPECT_NEAR(static_cast<double>(inside) * step * step, area, 0.002 * area);
     EXPECT_FALSE(outline.contains({2.0, 1.5, 0.0}));

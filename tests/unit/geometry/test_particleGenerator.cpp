@@ -1,6 +1,6 @@
-#include "geometry/ParticleGenerator.hpp"
-#include "core/InputError.hpp"
 #include "case/ParticleDict.hpp"
+#include "core/InputError.hpp"
+#include "geometry/ParticleGenerator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -29,7 +29,7 @@ fs::path caseWith(const std::string& name, const std::string& particleDict, cons
 }
 
 marea::GeneratedParticles makeParticles(const std::string& name, const std::string& particleDict,
-                                   const std::string& geo = {})
+                                        const std::string& geo = {})
 {
     const fs::path dir = caseWith(name, particleDict, geo);
     return marea::generateParticles(marea::readParticleDict(dir), dir);
@@ -68,8 +68,7 @@ std::size_t distinctPositions(const marea::GeneratedParticles& p, double toleran
     const auto dim = static_cast<std::size_t>(p.dimension);
     for (std::size_t i = 0; i < p.size(); ++i) {
         std::vector<long long> key;
-        for (std::size_t d = 0; d < dim; ++d)
-            key.push_back(std::llround(component(p.position, p, i, d) / tolerance));
+        for (std::size_t d = 0; d < dim; ++d) key.push_back(std::llround(component(p.position, p, i, d) / tolerance));
         keys.insert(key);
     }
     return keys.size();
@@ -87,7 +86,7 @@ TEST(ParticleGenerator, DamBreakLatticeAndWalls)
     const marea::GeneratedParticles p = makeParticles("damBreak", damBreak);
     const double dx = 0.0342;
     const double dp = dx / 2;
-    EXPECT_EQ(countOf(p, 0), 29u * 58u); // floor(1/dx) * floor(2/dx)
+    EXPECT_EQ(countOf(p, 0), 29u * 58u);                                            // floor(1/dx) * floor(2/dx)
     EXPECT_EQ(countOf(p, 1), 4u * static_cast<std::size_t>(std::lround(4.0 / dp))); // corners once
     EXPECT_EQ(p.size(), distinctPositions(p, 1e-9));
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -127,26 +126,27 @@ TEST(ParticleGenerator, CornerNormalIsTheSumOfBothSides)
 TEST(ParticleGenerator, OpenTopAndLayers)
 {
     const double dx = 0.1;
-    const marea::GeneratedParticles open =
-        makeParticles("open", "dx: 0.1\nregions:\n  w: { type: fluid, shape: box, min: (0 0), max: (1 1) }\n"
-                         "  t: { type: wall, shape: box, min: (0 0), max: (2 2), sides: [left, right, bottom] }\n");
+    const marea::GeneratedParticles open = makeParticles(
+        "open", "dx: 0.1\nregions:\n  w: { type: fluid, shape: box, min: (0 0), max: (1 1) }\n"
+                "  t: { type: wall, shape: box, min: (0 0), max: (2 2), sides: [left, right, bottom] }\n");
     EXPECT_EQ(countOf(open, 1), 3u * 41u - 2u);
     const marea::GeneratedParticles layered =
         makeParticles("layers", "dx: 0.1\nregions:\n  w: { type: fluid, shape: box, min: (0 0), max: (1 1) }\n"
-                           "  t: { type: wall, shape: box, min: (0 0), max: (2 2), layers: 2 }\n");
+                                "  t: { type: wall, shape: box, min: (0 0), max: (2 2), layers: 2 }\n");
     // Layer k is the box grown by k dx: 4 round((2 + 2 k dx) / dp) particles.
     EXPECT_EQ(countOf(layered, 1), 4u * (40u + 44u + 48u));
     expectUnitNormalsToward(layered, {1.0, 1.0});
     double lowest = 0;
-    for (std::size_t i = 0; i < layered.size(); ++i) lowest = std::min(lowest, component(layered.position, layered, i, 1));
+    for (std::size_t i = 0; i < layered.size(); ++i)
+        lowest = std::min(lowest, component(layered.position, layered, i, 1));
     EXPECT_NEAR(lowest, -2 * dx, 1e-12);
 }
 
 TEST(ParticleGenerator, CircleCountIsItsArea)
 {
     const double dx = 0.02, radius = 1.0;
-    const marea::GeneratedParticles p =
-        makeParticles("circle", "dx: 0.02\nregions:\n  drop: { type: fluid, shape: circle, centre: (0.3 -0.2), radius: 1 }\n");
+    const marea::GeneratedParticles p = makeParticles(
+        "circle", "dx: 0.02\nregions:\n  drop: { type: fluid, shape: circle, centre: (0.3 -0.2), radius: 1 }\n");
     const double expected = M_PI * radius * radius / (dx * dx);
     EXPECT_NEAR(static_cast<double>(p.size()), expected, 0.01 * expected);
 }
@@ -154,8 +154,9 @@ TEST(ParticleGenerator, CircleCountIsItsArea)
 TEST(ParticleGenerator, TriangleCountIsExact)
 {
     // Lattice points (i + 1/2) dx with (i + j + 1) dx < 1.005: i + j <= 99.
-    const marea::GeneratedParticles p =
-        makeParticles("triangle", "dx: 0.01\nregions:\n  w: { type: fluid, shape: polygon, points: [(0 0), (1.005 0), (0 1.005)], rho: 500 }\n");
+    const marea::GeneratedParticles p = makeParticles(
+        "triangle",
+        "dx: 0.01\nregions:\n  w: { type: fluid, shape: polygon, points: [(0 0), (1.005 0), (0 1.005)], rho: 500 }\n");
     EXPECT_EQ(p.size(), 100u * 101u / 2u);
     EXPECT_DOUBLE_EQ(p.mass[0], 500 * 0.01 * 0.01);
 }
@@ -164,8 +165,8 @@ TEST(ParticleGenerator, SphereAndCubeIn3D)
 {
     const marea::GeneratedParticles p =
         makeParticles("3d", "dimension: 3\ndx: 0.05\nregions:\n"
-                       "  ball: { type: fluid, shape: sphere, centre: (0.5 0.5 0.5), radius: 0.4 }\n"
-                       "  box:  { type: wall, shape: box, min: (0 0 0), max: (1 1 1) }\n");
+                            "  ball: { type: fluid, shape: sphere, centre: (0.5 0.5 0.5), radius: 0.4 }\n"
+                            "  box:  { type: wall, shape: box, min: (0 0 0), max: (1 1 1) }\n");
     const double expected = 4.0 / 3.0 * M_PI * std::pow(0.4 / 0.05, 3);
     EXPECT_NEAR(static_cast<double>(countOf(p, 0)), expected, 0.02 * expected);
     // The faces of a 41^3 grid at dp = 0.025, edges and corners once.
@@ -177,9 +178,10 @@ TEST(ParticleGenerator, SphereAndCubeIn3D)
 
 TEST(ParticleGenerator, MeshNodesLieInTheRegion)
 {
-    const marea::GeneratedParticles p =
-        makeParticles("meshNodes", "dx: 0.1\nregions:\n  drop: { type: fluid, shape: circle, centre: (1 1), radius: 0.5, placement: meshNodes }\n"
-                              "  col:  { type: fluid, shape: box, min: (2 0), max: (3 2), placement: meshNodes }\n");
+    const marea::GeneratedParticles p = makeParticles(
+        "meshNodes",
+        "dx: 0.1\nregions:\n  drop: { type: fluid, shape: circle, centre: (1 1), radius: 0.5, placement: meshNodes }\n"
+        "  col:  { type: fluid, shape: box, min: (2 0), max: (3 2), placement: meshNodes }\n");
     ASSERT_GT(countOf(p, 0), 50u);
     ASSERT_GT(countOf(p, 1), 200u);
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -195,9 +197,9 @@ TEST(ParticleGenerator, MeshNodesLieInTheRegion)
 
 TEST(ParticleGenerator, CircleWallNormalsPointToTheCentre)
 {
-    const marea::GeneratedParticles p =
-        makeParticles("circleWall", "dx: 0.05\nregions:\n  w: { type: fluid, shape: circle, centre: (0 0), radius: 0.5 }\n"
-                               "  ring: { type: wall, shape: circle, centre: (0 0), radius: 1 }\n");
+    const marea::GeneratedParticles p = makeParticles(
+        "circleWall", "dx: 0.05\nregions:\n  w: { type: fluid, shape: circle, centre: (0 0), radius: 0.5 }\n"
+                      "  ring: { type: wall, shape: circle, centre: (0 0), radius: 1 }\n");
     EXPECT_EQ(countOf(p, 1), static_cast<std::size_t>(std::lround(2 * M_PI / 0.025)));
     expectUnitNormalsToward(p, {0.0, 0.0});
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -224,25 +226,27 @@ Physical Curve("lid") = {7};
 TEST(ParticleGenerator, GeoFileGroupsMatchTheBuiltInShapes)
 {
     const marea::GeneratedParticles fromGeo =
-        makeParticles("geo", "dx: 0.0342\ngeometry: geometry.geo\nregions:\n"
-                        "  water: { type: fluid, group: water }\n  tank: { type: wall, group: tank }\n",
-                 tankGeo);
+        makeParticles("geo",
+                      "dx: 0.0342\ngeometry: geometry.geo\nregions:\n"
+                      "  water: { type: fluid, group: water }\n  tank: { type: wall, group: tank }\n",
+                      tankGeo);
     const marea::GeneratedParticles builtIn = makeParticles("geoRef", damBreak);
     EXPECT_EQ(countOf(fromGeo, 0), 1682u);
     EXPECT_EQ(countOf(fromGeo, 1), countOf(builtIn, 1));
     ASSERT_EQ(fromGeo.size(), builtIn.size());
-    for (std::size_t i = 0; i < countOf(fromGeo, 0) * 2; ++i) EXPECT_NEAR(fromGeo.position[i], builtIn.position[i], 1e-12);
+    for (std::size_t i = 0; i < countOf(fromGeo, 0) * 2; ++i)
+        EXPECT_NEAR(fromGeo.position[i], builtIn.position[i], 1e-12);
     expectUnitNormalsToward(fromGeo, {2.0, 2.0});
     EXPECT_EQ(fromGeo.size(), distinctPositions(fromGeo, 1e-9));
 }
 
 TEST(ParticleGenerator, GeoMeshNodesAndLayers)
 {
-    const marea::GeneratedParticles p =
-        makeParticles("geoMesh", "dx: 0.1\ngeometry: geometry.geo\nregions:\n"
-                            "  water: { type: fluid, group: water, placement: meshNodes }\n"
-                            "  tank: { type: wall, group: tank, layers: 1 }\n",
-                 tankGeo);
+    const marea::GeneratedParticles p = makeParticles("geoMesh",
+                                                      "dx: 0.1\ngeometry: geometry.geo\nregions:\n"
+                                                      "  water: { type: fluid, group: water, placement: meshNodes }\n"
+                                                      "  tank: { type: wall, group: tank, layers: 1 }\n",
+                                                      tankGeo);
     for (std::size_t i = 0; i < p.size(); ++i) {
         const double x = component(p.position, p, i, 0), y = component(p.position, p, i, 1);
         if (p.kind[i] == 0) {
@@ -267,7 +271,8 @@ TEST(ParticleGenerator, GeoMeshNodesAndLayers)
 TEST(ParticleGenerator, GeoErrorsNameTheGroup)
 {
     try {
-        makeParticles("geoUnknown", "dx: 0.1\ngeometry: geometry.geo\nregions:\n  water: { type: fluid, group: watr }\n", tankGeo);
+        makeParticles("geoUnknown",
+                      "dx: 0.1\ngeometry: geometry.geo\nregions:\n  water: { type: fluid, group: watr }\n", tankGeo);
         FAIL() << "expected an InputError";
     } catch (const marea::InputError& e) {
         EXPECT_EQ(e.key(), "regions.water");
@@ -276,7 +281,8 @@ TEST(ParticleGenerator, GeoErrorsNameTheGroup)
         EXPECT_NE(e.hint().find("water"), std::string::npos) << e.what();
     }
     try {
-        makeParticles("geoWrongDim", "dx: 0.1\ngeometry: geometry.geo\nregions:\n  water: { type: fluid, group: tank }\n", tankGeo);
+        makeParticles("geoWrongDim",
+                      "dx: 0.1\ngeometry: geometry.geo\nregions:\n  water: { type: fluid, group: tank }\n", tankGeo);
         FAIL() << "expected an InputError";
     } catch (const marea::InputError& e) {
         EXPECT_NE(e.problem().find("Physical Curve"), std::string::npos) << e.what();
@@ -294,8 +300,10 @@ Physical Surface("water") = {1};
 Physical Curve("fence") = {5};
 )";
     try {
-        makeParticles("geoFence", "dx: 0.1\ngeometry: geometry.geo\nregions:\n  water: { type: fluid, group: water }\n"
-                             "  fence: { type: wall, group: fence }\n", geo);
+        makeParticles("geoFence",
+                      "dx: 0.1\ngeometry: geometry.geo\nregions:\n  water: { type: fluid, group: water }\n"
+                      "  fence: { type: wall, group: fence }\n",
+                      geo);
         FAIL() << "expected an InputError";
     } catch (const marea::InputError& e) {
         EXPECT_EQ(e.key(), "regions.fence");
@@ -305,15 +313,17 @@ Physical Curve("fence") = {5};
 
 TEST(ParticleGenerator, BrokenGeoFileIsAnInputError)
 {
-    EXPECT_THROW(makeParticles("geoBroken", "dx: 0.1\ngeometry: geometry.geo\nregions:\n  water: { type: fluid, group: water }\n",
-                          "Point(1) = {0, 0, 0;\nthis is not gmsh\n"),
+    EXPECT_THROW(makeParticles("geoBroken",
+                               "dx: 0.1\ngeometry: geometry.geo\nregions:\n  water: { type: fluid, group: water }\n",
+                               "Point(1) = {0, 0, 0;\nthis is not gmsh\n"),
                  marea::InputError);
 }
 
 TEST(ParticleGenerator, RegionWithoutParticlesIsNamed)
 {
     try {
-        makeParticles("empty", "dx: 0.1\nregions:\n  water: { type: fluid, shape: box, min: (0 0), max: (0.04 0.04) }\n");
+        makeParticles("empty",
+                      "dx: 0.1\nregions:\n  water: { type: fluid, shape: box, min: (0 0), max: (0.04 0.04) }\n");
         FAIL() << "expected an InputError";
     } catch (const marea::InputError& e) {
         EXPECT_EQ(e.key(), "regions.water");
@@ -327,7 +337,7 @@ TEST(ParticleGenerator, GivenDomainIsKept)
 {
     const marea::GeneratedParticles p =
         makeParticles("domain", "dx: 0.1\ndomain: { min: (-1 -2), max: (3 4) }\nregions:\n"
-                           "  w: { type: fluid, shape: box, min: (0 0), max: (1 1) }\n");
+                                "  w: { type: fluid, shape: box, min: (0 0), max: (1 1) }\n");
     EXPECT_EQ(p.domainMin, (std::vector<double>{-1, -2}));
     EXPECT_EQ(p.domainMax, (std::vector<double>{3, 4}));
 }

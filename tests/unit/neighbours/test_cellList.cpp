@@ -8,8 +8,7 @@
 
 using namespace marea;
 
-template <int Dim>
-void compareWithBruteForce(int cellsPerRadius = 1)
+template <int Dim> void compareWithBruteForce(int cellsPerRadius = 1)
 {
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> coordinate(0.0, 1.0);
@@ -31,10 +30,22 @@ void compareWithBruteForce(int cellsPerRadius = 1)
     }
 }
 
-TEST(CellList, MatchesBruteForce2D) { compareWithBruteForce<2>(); }
-TEST(CellList, MatchesBruteForceWithTwoCellsPerRadius2D) { compareWithBruteForce<2>(2); }
-TEST(CellList, MatchesBruteForceWithTwoCellsPerRadius3D) { compareWithBruteForce<3>(2); }
-TEST(CellList, MatchesBruteForce3D) { compareWithBruteForce<3>(); }
+TEST(CellList, MatchesBruteForce2D)
+{
+    compareWithBruteForce<2>();
+}
+TEST(CellList, MatchesBruteForceWithTwoCellsPerRadius2D)
+{
+    compareWithBruteForce<2>(2);
+}
+TEST(CellList, MatchesBruteForceWithTwoCellsPerRadius3D)
+{
+    compareWithBruteForce<3>(2);
+}
+TEST(CellList, MatchesBruteForce3D)
+{
+    compareWithBruteForce<3>();
+}
 
 TEST(CellList, ReportsParticleOutsideAndNaN)
 {

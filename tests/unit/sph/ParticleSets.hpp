@@ -33,8 +33,7 @@ inline ParticleSet<2> lattice(int nx, int ny, double dx, const Vector<2>& veloci
 
 // n fluid particles at random in a cube of n dx^Dim, with random velocities, masses within
 // 10% and densities within 2% of water's, and the Tait pressure of their density.
-template <int Dim>
-ParticleSet<Dim> randomFluid(std::size_t n, double dx, unsigned seed)
+template <int Dim> ParticleSet<Dim> randomFluid(std::size_t n, double dx, unsigned seed)
 {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);

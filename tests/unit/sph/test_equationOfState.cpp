@@ -1,4 +1,4 @@
-// Equations of state against hand-computed values (seed eqs. 25, 26 and 38).
+// Equations of state against hand-computed values (eqs. 25 of the paper, 26 and 38).
 #include "sph/EquationOfState.hpp"
 
 #include <gtest/gtest.h>
@@ -18,7 +18,7 @@ TEST(EquationOfState, TaitValues)
 
 TEST(EquationOfState, TaitInverseIsTheCorrectedHydrostaticStart)
 {
-    // Corrected seed eq. 38: rho = rho0 (1 + rho0 g (H - y) / B)^(1/gamma).
+    // Corrected eq. 38 of the paper: rho = rho0 (1 + rho0 g (H - y) / B)^(1/gamma).
     const TaitEquation tait{1000.0, 22.0, 7.0, 0.0};
     const double p = 1000.0 * 9.81 * 2.0; // 2 m of water
     const double rho = tait.gaugeToDensity(p);
@@ -34,7 +34,7 @@ TEST(EquationOfState, BackgroundPressureShiftsOnly)
 
 TEST(EquationOfState, MorrisLinear)
 {
-    // Seed eq. 25: P = c^2 rho; gauge pressures are measured from c^2 rho0.
+    // eq. 25 of the paper: P = c^2 rho; gauge pressures are measured from c^2 rho0.
     const LinearEquation linear{1000.0, 0.01, 0.0};
     EXPECT_NEAR(linear.pressure(1000.0), 0.1, 1e-15);
     EXPECT_NEAR(linear.gaugeToDensity(1e-4), 1001.0, 1e-9);

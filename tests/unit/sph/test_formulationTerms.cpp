@@ -1,5 +1,6 @@
 // Known answers for the optional terms of the formulation: XSPH, heat conduction, density
 // diffusion, periodic lattices, and the time integrators.
+#include "ParticleSets.hpp"
 #include "neighbours/CellList.hpp"
 #include "sph/EquationOfState.hpp"
 #include "sph/FluidRates.hpp"
@@ -9,7 +10,6 @@
 #include "time/PredictorCorrector.hpp"
 #include "time/Symplectic.hpp"
 #include "time/Verlet.hpp"
-#include "ParticleSets.hpp"
 
 #include <gtest/gtest.h>
 
@@ -64,8 +64,8 @@ TEST(Xsph, SmoothsVelocityTowardNeighbours)
     auto model = plainModel(p.h);
     model.xsphEpsilon = 0.5;
     const auto rates = ratesOf(p, cells, model);
-    EXPECT_LT(rates.xsph[centre][0], 0.0);                   // slowed toward its neighbours
-    EXPECT_GT(rates.xsph[centre + 1][0], 0.0);               // a neighbour dragged along
+    EXPECT_LT(rates.xsph[centre][0], 0.0);     // slowed toward its neighbours
+    EXPECT_GT(rates.xsph[centre + 1][0], 0.0); // a neighbour dragged along
     EXPECT_NEAR(rates.xsph[centre][1], 0.0, 1e-15);
 }
 
@@ -84,8 +84,10 @@ TEST(HeatConduction, ConservesEnergyAndFlowsFromHotToCold)
     for (std::size_t i = 0; i < p.size(); ++i) {
         total += p.mass[i] * rates.temperatureRate[i];
         scale += p.mass[i] * std::fabs(rates.temperatureRate[i]);
-        if (p.position[i][0] < 0.1) EXPECT_LE(rates.temperatureRate[i], 1e-18) << "the hot half cools";
-        else EXPECT_GE(rates.temperatureRate[i], -1e-18) << "the cold half warms";
+        if (p.position[i][0] < 0.1)
+            EXPECT_LE(rates.temperatureRate[i], 1e-18) << "the hot half cools";
+        else
+            EXPECT_GE(rates.temperatureRate[i], -1e-18) << "the cold half warms";
     }
     ASSERT_GT(scale, 0.0);
     EXPECT_LT(std::fabs(total), 1e-14 * scale);
@@ -178,8 +180,7 @@ TEST(Periodic, LatticeWithUniformVelocityKeepsIt)
 }
 
 // A lone particle under gravity: every integrator is exact for a constant acceleration.
-template <class Integrator>
-void checkFreeFall(Integrator integrator)
+template <class Integrator> void checkFreeFall(Integrator integrator)
 {
     ParticleSet<2> p = lattice(1, 1, 0.01, Vector<2>(1.0, 2.0));
     const Vector<2> x0 = p.position[0], v0 = p.velocity[0], g(0.0, -9.81);

@@ -13,8 +13,7 @@ using namespace marea;
 namespace {
 
 // Radial integral of W over its support by composite Simpson with many panels.
-template <int Dim, class Kernel>
-double integral(const Kernel& k)
+template <int Dim, class Kernel> double integral(const Kernel& k)
 {
     const int panels = 20000;
     const double R = k.radius();
@@ -28,8 +27,7 @@ double integral(const Kernel& k)
     return sum * step / 3.0;
 }
 
-template <int Dim>
-void checkEveryKernel(double h)
+template <int Dim> void checkEveryKernel(double h)
 {
     for (const auto& name : kernelNames()) {
         SCOPED_TRACE(name + " " + std::to_string(Dim) + "D");
@@ -52,8 +50,14 @@ void checkEveryKernel(double h)
 
 } // namespace
 
-TEST(Kernels, IntegrateToOneAndMatchFiniteDifferences2D) { checkEveryKernel<2>(0.0456); }
-TEST(Kernels, IntegrateToOneAndMatchFiniteDifferences3D) { checkEveryKernel<3>(1.7); }
+TEST(Kernels, IntegrateToOneAndMatchFiniteDifferences2D)
+{
+    checkEveryKernel<2>(0.0456);
+}
+TEST(Kernels, IntegrateToOneAndMatchFiniteDifferences3D)
+{
+    checkEveryKernel<3>(1.7);
+}
 
 TEST(Kernels, UnknownNameIsRejected)
 {

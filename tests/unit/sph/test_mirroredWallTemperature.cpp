@@ -16,14 +16,13 @@ using namespace marea;
 namespace {
 
 constexpr double dx = 0.01;
-constexpr int columns = 16;    // periodic along x: every column alike, a 1-D profile in y
-constexpr int fluidRows = 8;   // fluid at y = (b + 1/2) dx above the wall surface y = 0
-constexpr int wallRows = 3;    // lattice wall rows at y = -(k - 1/2) dx, as genParticles places them
+constexpr int columns = 16;  // periodic along x: every column alike, a 1-D profile in y
+constexpr int fluidRows = 8; // fluid at y = (b + 1/2) dx above the wall surface y = 0
+constexpr int wallRows = 3;  // lattice wall rows at y = -(k - 1/2) dx, as genParticles places them
 constexpr double Tw = 60.0;
 
 // Fluid over a lattice wall at Tw, the fluid at T(y).
-template <class Profile>
-ParticleSet<2> fluidOverWall(Profile T)
+template <class Profile> ParticleSet<2> fluidOverWall(Profile T)
 {
     ParticleSet<2> p;
     auto add = [&](double x, double y, double temperature) {
@@ -121,8 +120,8 @@ TEST(MirroredWallTemperature, AdiabaticWallsAndLoneWallsKeepTheirTemperature)
     for (const double T : mirrored) EXPECT_EQ(T, Tw); // adiabatic: never mirrored
     conducts.assign(p.wallCount(), 1);
     mirrorWallTemperatures(p, cells, CubicSpline<2>(p.h), conducts, mirrored);
-    EXPECT_DOUBLE_EQ(mirrored[0], 2 * Tw - 20.0);      // the first row sees only fluid at 20 C
-    EXPECT_EQ(mirrored[2], Tw);                         // the third none: Tw
+    EXPECT_DOUBLE_EQ(mirrored[0], 2 * Tw - 20.0); // the first row sees only fluid at 20 C
+    EXPECT_EQ(mirrored[2], Tw);                   // the third none: Tw
 }
 
 TEST(MirroredWallTemperature, ConductionSeesTheWallModelsTemperature)

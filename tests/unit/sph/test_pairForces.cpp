@@ -1,12 +1,12 @@
 // Pair terms of the momentum equation are antisymmetric: on a closed set of fluid
 // particles the total momentum change (gravity aside) is zero to round-off, for every
 // kernel and viscosity.
+#include "ParticleSets.hpp"
 #include "neighbours/CellList.hpp"
 #include "sph/EquationOfState.hpp"
 #include "sph/FluidRates.hpp"
 #include "sph/KernelRegistry.hpp"
 #include "sph/ShepardFilter.hpp"
-#include "ParticleSets.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,8 +19,7 @@ namespace {
 
 using particleSets::randomFluid;
 
-template <int Dim, class Visc>
-void checkMomentum(const std::string& kernelName)
+template <int Dim, class Visc> void checkMomentum(const std::string& kernelName)
 {
     auto p = randomFluid<Dim>(Dim == 2 ? 400 : 1000, 0.01, 7);
     std::visit(
@@ -94,7 +93,8 @@ TEST(ShepardFilter, ReducesRandomNoise)
     auto p = randomFluid<2>(900, 0.01, 3);
     // Put the particles on a lattice so only the density is noisy.
     for (int a = 0; a < 30; ++a)
-        for (int b = 0; b < 30; ++b) p.position[static_cast<std::size_t>(a * 30 + b)] = Vector<2>((a + 0.5) * 0.01, (b + 0.5) * 0.01);
+        for (int b = 0; b < 30; ++b)
+            p.position[static_cast<std::size_t>(a * 30 + b)] = Vector<2>((a + 0.5) * 0.01, (b + 0.5) * 0.01);
     for (auto& m : p.mass) m = 0.1;
     auto spread = [&] {
         double mean = 0.0, var = 0.0;

@@ -1,4 +1,4 @@
-// Monaghan's repulsive wall force (seed eqs. 36-37 as corrected in ARCHITECTURE.md).
+// Monaghan's repulsive wall force (eqs. 36-37 of the paper with the misprints of the printed equations corrected).
 #include "sph/RepulsiveWallForce.hpp"
 
 #include <gtest/gtest.h>

@@ -2,12 +2,12 @@
 // acceleration a_b vanishes on an even lattice, sends a displaced particle back to its site
 // and relaxes a disordered lattice; its pair terms (a_b and the momentum term of
 // A = rho v (v~ - v)^T) conserve momentum on a random cloud.
+#include "ParticleSets.hpp"
 #include "neighbours/CellList.hpp"
 #include "sph/FluidRates.hpp"
 #include "sph/KernelRegistry.hpp"
 #include "sph/SummationDensity.hpp"
 #include "time/PredictorCorrector.hpp"
-#include "ParticleSets.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,7 +20,7 @@ namespace {
 
 constexpr double backgroundPressure = 1.0e4; // Pa: rho0 c0^2 for c0 = 3.2 m/s
 constexpr double dx = 0.01;
-constexpr int side = 16;                     // particles along each axis of the lattices
+constexpr int side = 16; // particles along each axis of the lattices
 
 PairModel<2> transportModel()
 {
@@ -54,14 +54,16 @@ RateFields<Dim> ratesOf(ParticleSet<Dim>& p, CellList<Dim>& cells, const Kernel&
 
 // One pair's background-pressure term at distance dx on the lattice: the scale round-off is
 // measured against.
-template <class Kernel>
-double pairScale(const Kernel& kernel, const ParticleSet<2>& p)
+template <class Kernel> double pairScale(const Kernel& kernel, const ParticleSet<2>& p)
 {
     const double V = p.mass[0] / p.density[0];
     return backgroundPressure / p.mass[0] * 2.0 * V * V * std::fabs(kernel.derivative(dx));
 }
 
-std::size_t centre() { return static_cast<std::size_t>(side / 2 * side + side / 2); }
+std::size_t centre()
+{
+    return static_cast<std::size_t>(side / 2 * side + side / 2);
+}
 
 } // namespace
 
@@ -153,8 +155,7 @@ TEST(TransportVelocity, RelaxesADisorderedLattice)
 namespace {
 
 // Sum over particles of m_i a_i against the sum of |m_i a_i|.
-template <int Dim>
-void expectZeroTotal(const ParticleSet<Dim>& p, const std::vector<Vector<Dim>>& a, const char* what)
+template <int Dim> void expectZeroTotal(const ParticleSet<Dim>& p, const std::vector<Vector<Dim>>& a, const char* what)
 {
     Vector<Dim> total = Vector<Dim>::Zero();
     double scale = 0.0;
@@ -168,8 +169,7 @@ void expectZeroTotal(const ParticleSet<Dim>& p, const std::vector<Vector<Dim>>& 
 
 // A random cloud with random v~ - v; no pressure and no viscosity, so the acceleration is the
 // A term alone; then everything on at once.
-template <int Dim>
-void checkTransportMomentum(const std::string& kernelName)
+template <int Dim> void checkTransportMomentum(const std::string& kernelName)
 {
     auto p = particleSets::randomFluid<Dim>(Dim == 2 ? 400 : 1000, dx, 5);
     std::mt19937 rng(17);
