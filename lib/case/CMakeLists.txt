@@ -9,4 +9,4 @@ target_sources(marea_case PRIVATE
   ParticleDict.cpp
   CommandLine.cpp
 )
-target_link_libraries(marea_case PUBLIC marea_core yaml-cpp PRIVATE marea_sph fmt::fmt)
+target_link_libraries(marea_case PUBLIC marea_core yaml-cpp PRIVATE fmt::fmt)

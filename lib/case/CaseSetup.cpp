@@ -58,21 +58,8 @@ CaseSetup readCase(const std::filesystem::path& caseDir, int dimension, const Ov
     c.U = readInitialField(caseDir, "U", dimension, false, overridesFor(overrides, "0/U"));
     c.p = readInitialField(caseDir, "p", 1, true, overridesFor(overrides, "0/p"));
     c.T = readInitialField(caseDir, "T", 1, false, overridesFor(overrides, "0/T"));
-    if (c.schemes.viscosity == ViscosityModel::morris || c.schemes.viscosity == ViscosityModel::morrisArtificial) {
-        if (c.physics.nu <= 0.0)
-            throw InputError("constant/physicalProperties", 0, "nu",
-                             "the Morris viscosity in system/sphSchemes needs a viscosity nu > 0 (or mu)",
-                             "add nu: 1e-6 (water), or choose viscosity type artificial or none");
-    }
-    if (c.schemes.energy == EnergyModel::conduction) {
-        if (!c.physics.Cv || !c.physics.k)
-            throw InputError("constant/physicalProperties", 0, !c.physics.Cv ? "Cv" : "k",
-                             "heat conduction (energy: { type: conduction } in system/sphSchemes) needs Cv and k",
-                             "add Cv: 4181.3 and k: 0.58 (water), or set energy type none");
-        if (!c.T)
-            throw InputError("0/T", 0, "", "heat conduction needs an initial temperature field 0/T",
-                             "write 0/T with internalField: uniform 20, and the wall temperatures under regions");
-    }
+    // What the models need of the physical properties (nu for Morris, Cv and k for conduction) is
+    // checked where the models are read (lib/formulation).
     return c;
 }
 

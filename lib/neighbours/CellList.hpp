@@ -24,7 +24,7 @@ template <int Dim> class CellList {
 public:
     CellList(const Vector<Dim>& lower, const Vector<Dim>& upper, double radius, std::array<bool, Dim> periodic = {},
              int cellsPerRadius = 1)
-        : lower_(lower), periodic_(periodic), reach_(cellsPerRadius)
+        : lower_(lower), periodic_(periodic), reach_(cellsPerRadius), radius_(radius), radius2_(radius * radius)
     {
         const double cellSize = radius / cellsPerRadius;
         cellCount_ = 1;
@@ -46,8 +46,10 @@ public:
 
     // Sorts the particles into cells; returns the index of the first particle outside the
     // grid, if any (the grid is left unusable then: the caller stops the run).
+    // The positions are kept by reference for forEachNeighbour: they must outlive the queries.
     std::optional<std::size_t> build(const std::vector<Vector<Dim>>& x)
     {
+        positions_ = &x;
         const std::size_t n = x.size();
         cellOf_.resize(n);
         sorted_.resize(n);
@@ -109,6 +111,25 @@ public:
                 for (std::int64_t y = y0; y <= y1; ++y) visitRow((z * cells_[1] + y) * cells_[0]);
         }
     }
+
+    // Calls f(j, rij, r) for every particle j of the last build within the search radius of
+    // point (r < radius; the particle at point itself included, with r = 0), where
+    // rij = point - (x_j + shift) runs from the nearest image of j to the point. Every neighbour
+    // loop of the solver goes through here, so the cut-off and the periodic images are decided in
+    // one place. The order is the cells' order, and within a cell the build's order.
+    template <class F>
+    void forEachNeighbour(const Vector<Dim>& point, F&& f) const
+    {
+        const Vector<Dim>* const x = positions_->data();
+        const double radius2 = radius2_;
+        forEachCandidate(point, [&](std::size_t j, const Vector<Dim>& shift) {
+            const Vector<Dim> rij = point - (x[j] + shift);
+            const double r2 = rij.squaredNorm();
+            if (r2 < radius2) f(j, rij, std::sqrt(r2));
+        });
+    }
+
+    double radius() const { return radius_; }
 
     // Brings a point back into the domain along the periodic axes.
     void wrap(Vector<Dim>& x) const
@@ -209,6 +230,8 @@ private:
     Vector<Dim> lower_;
     std::array<bool, Dim> periodic_;
     int reach_;
+    double radius_, radius2_;
+    const std::vector<Vector<Dim>>* positions_ = nullptr;
     bool anyPeriodic_ = false;
     double invCell_[Dim];
     double period_[Dim];

@@ -1,6 +1,9 @@
 #pragma once
-// The particle store: structure of arrays, fluid particles first [0, fluidCount), wall
-// particles after them. Ids are stable labels for output; array order may change.
+// The particle store: structure of arrays, the owned fluid first, then the owned walls (the
+// ranges fluid() and walls(); with a domain decomposition, ghost ranges follow them). Loops
+// name the range they need and ask isFluid(j) of a neighbour, never the index arithmetic. Ids are
+// stable labels for output and for the neighbour order; array order may change.
+#include "core/IndexRange.hpp"
 #include "core/ParticleKind.hpp"
 #include "core/Vector.hpp"
 
@@ -31,6 +34,9 @@ template <int Dim> struct ParticleSet {
     std::size_t size() const { return position.size(); }
     std::size_t wallCount() const { return size() - fluidCount; }
     bool isFluid(std::size_t i) const { return i < fluidCount; }
+    IndexRange fluid() const { return {0, fluidCount}; }
+    IndexRange walls() const { return {fluidCount, size()}; }
+    IndexRange all() const { return {0, size()}; }
 };
 
 } // namespace marea

@@ -5,9 +5,15 @@
 #include "particles/ParticleSet.hpp"
 
 #include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace marea {
 
-template <int Dim> void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet<Dim>& particles);
+// formulation: one (label, description) line per choice of the formulation (Formulation::describe).
+template <int Dim>
+void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet<Dim>& particles,
+                    const std::vector<std::pair<std::string, std::string>>& formulation);
 
 } // namespace marea

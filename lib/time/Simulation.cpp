@@ -4,11 +4,7 @@
 #include "functionObjects/FunctionObjects.hpp"
 #include "particles/ParticleSetIO.hpp"
 #include "sph/FluidRates.hpp"
-#include "sph/GeneralisedWall.hpp"
-#include "sph/MirroredWallTemperature.hpp"
-#include "sph/MlsFilter.hpp"
-#include "sph/ShepardFilter.hpp"
-#include "sph/SummationDensity.hpp"
+#include "sph/density/SummationDensity.hpp"
 #include "time/ControlDictWatcher.hpp"
 #include "time/RunError.hpp"
 #include "time/RunHeader.hpp"
@@ -29,42 +25,21 @@ namespace marea {
 
 namespace {
 
-AnyViscosity makeViscosity(ViscosityModel m)
-{
-    switch (m) {
-    case ViscosityModel::none: return NoViscosity{};
-    case ViscosityModel::morris: return MorrisViscosity{};
-    case ViscosityModel::artificial: return ArtificialViscosity{};
-    case ViscosityModel::morrisArtificial: return MorrisArtificialViscosity{};
-    }
-    return NoViscosity{};
-}
-
-template <int Dim>
-std::variant<PredictorCorrector<Dim>, Symplectic<Dim>, Verlet<Dim>> makeIntegrator(const SchemeSettings& s)
-{
-    switch (s.integrator) {
-    case IntegratorType::symplectic: return Symplectic<Dim>{};
-    case IntegratorType::verlet: return Verlet<Dim>{s.verletCorrectEvery};
-    case IntegratorType::predictorCorrector: break;
-    }
-    return PredictorCorrector<Dim>{};
-}
-
 // Wall particles hold a fixed temperature when their region has one in 0/T; else adiabatic.
 template <int Dim>
 std::vector<std::uint8_t> conductingWalls(const ParticleSet<Dim>& p, const std::optional<FieldSpec>& T)
 {
-    std::vector<std::uint8_t> conducts(p.wallCount(), 0);
+    std::vector<std::uint8_t> conducts(p.size(), 0);
     if (!T) return conducts;
-    for (std::size_t i = p.fluidCount; i < p.size(); ++i) {
+    for (std::size_t i = p.walls().begin; i < p.walls().end; ++i) {
         const auto it = T->regions.find(p.regions[static_cast<std::size_t>(p.region[i])].name);
-        conducts[i - p.fluidCount] = it != T->regions.end() && it->second.kind != FieldValue::Kind::adiabatic;
+        conducts[i] = it != T->regions.end() && it->second.kind != FieldValue::Kind::adiabatic;
     }
     return conducts;
 }
 
-template <int Dim> std::array<bool, Dim> periodicAxes(const DomainBounds& domain)
+template <int Dim>
+std::array<bool, Dim> periodicAxes(const DomainBounds& domain)
 {
     std::array<bool, Dim> out{};
     for (int d = 0; d < Dim; ++d)
@@ -73,7 +48,8 @@ template <int Dim> std::array<bool, Dim> periodicAxes(const DomainBounds& domain
     return out;
 }
 
-template <int Dim> Vector<Dim> toVector(const std::vector<double>& v)
+template <int Dim>
+Vector<Dim> toVector(const std::vector<double>& v)
 {
     Vector<Dim> out;
     for (int d = 0; d < Dim; ++d) out[d] = v[static_cast<std::size_t>(d)];
@@ -92,110 +68,54 @@ template <int Dim>
 Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, const DomainBounds& domain,
                             double startTime, long long startStep, bool freshStart)
     : setup_(setup), particles_(std::move(particles)), domainMin_(toVector<Dim>(domain.min)),
-      domainMax_(toVector<Dim>(domain.max)), kernel_(makeKernel<Dim>(setup.schemes.kernel, particles_.h)),
-      viscosity_(makeViscosity(setup.schemes.viscosity)), eos_(makeEquationOfState(setup.physics)),
-      cells_(domainMin_, domainMax_, std::visit([](const auto& k) { return k.radius(); }, kernel_),
-             periodicAxes<Dim>(domain), 2),
-      integrator_(makeIntegrator<Dim>(setup.schemes)), control_(setup.control), time_(startTime), step_(startStep),
+      domainMax_(toVector<Dim>(domain.max)), formulation_(makeFormulation<Dim>(setup, particles_.dx, particles_.h)),
+      integratorChoice_(readIntegratorChoice(setup.schemes.dict)),
+      cells_(domainMin_, domainMax_, formulation_.kernelRadius(), periodicAxes<Dim>(domain), 2),
+      integrator_(integratorChoice_.make<Dim>()), control_(setup.control), time_(startTime), step_(startStep),
       deltaT_(setup.control.deltaT)
 {
-    const auto& s = setup.schemes;
-    const auto& phys = setup.physics;
-    const double h = particles_.h;
-    model_.viscosity = {phys.rho0 * phys.nu, s.alpha, s.beta, phys.c0, h, 0.01 * h * h};
-    model_.repulsive = {s.repulsiveCoefficient * phys.c0 * phys.c0, h, 0.5 * particles_.dx};
-    model_.wallsInSums = s.walls != WallModel::repulsiveOnly;
-    model_.repulsiveWalls = s.walls == WallModel::virtualRepulsive || s.walls == WallModel::repulsiveOnly;
-    model_.wallContinuity = s.walls != WallModel::adami;
-    model_.xsphEpsilon = s.xsphEpsilon;
-    model_.gravity = toVector<Dim>(setup.gravity);
-    model_.diffusion = s.diffusion == DiffusionModel::none                ? DensityDiffusion::none
-                       : s.diffusion == DiffusionModel::molteniColagrossi ? DensityDiffusion::molteniColagrossi
-                                                                          : DensityDiffusion::fourtakas;
-    model_.diffusionScale = s.diffusionDelta * h * phys.c0;
-    model_.rho0 = phys.rho0;
-    model_.eosB = phys.eos == EquationOfStateType::tait ? phys.c0 * phys.c0 * phys.rho0 / phys.gamma
-                                                        : phys.c0 * phys.c0 * phys.rho0;
-    model_.eosGamma = phys.eos == EquationOfStateType::tait ? phys.gamma : 1.0;
-    model_.backgroundPressure = s.transportBackgroundPressure;
-    if (model_.transportVelocity()) {
-        model_.wallPressureFloor = -s.transportBackgroundPressure;
+    if (formulation_.terms.transportVelocity()) {
         // v~ - v comes from a restart's state.h5; a fresh start (or a state written without
         // the transport velocity) starts from v~ = v.
         particles_.transportCorrection.resize(particles_.size(), Vector<Dim>::Zero());
     } else {
         particles_.transportCorrection.clear();
     }
-    model_.conduction = s.energy == EnergyModel::conduction;
-    if (model_.conduction) {
-        model_.conductionScale = 2.0 * *phys.k / *phys.Cv;
-    }
-    stepInputs_ = {setup.control.maxCo,
-                   h,
-                   phys.c0,
-                   s.viscosity == ViscosityModel::morris || s.viscosity == ViscosityModel::morrisArtificial ? phys.nu
-                                                                                                            : 0.0,
-                   setup.control.maxDeltaT,
-                   model_.conduction ? *phys.k / (phys.rho0 * *phys.Cv) : 0.0};
+    stepInputs_ = {setup.control.maxCo, particles_.h, setup.physics.c0, setup.control.maxDeltaT,
+                   formulation_.viscousTimeStepLimit(), formulation_.conductionTimeStepLimit()};
     rates_.resize(particles_.size());
-    walls_.viscousVelocity.assign(particles_.velocity.begin() + static_cast<std::ptrdiff_t>(particles_.fluidCount),
-                                  particles_.velocity.end());
+    walls_.viscousVelocity = particles_.velocity;
     walls_.conducts = conductingWalls(particles_, setup.T);
-    if (!particles_.temperature.empty()) // the walls' own temperatures; mirrored each evaluation if chosen
-        walls_.conductionTemperature.assign(particles_.temperature.begin() +
-                                                static_cast<std::ptrdiff_t>(particles_.fluidCount),
-                                            particles_.temperature.end());
-    if (freshStart && model_.wallContinuity && model_.wallsInSums) initialiseWallDensity();
+    walls_.conductionTemperature = particles_.temperature; // the walls' own; mirrored each evaluation if chosen
     updatePressure();
+    if (freshStart) {
+        // The wall model's start (the virtual walls' hydrostatic density).
+        buildCells();
+        std::visit(
+            [&](const auto& walls, const auto& kernel, const auto& eos) {
+                walls.initialise(particles_, cells_, kernel, eos, formulation_.terms.gravity);
+            },
+            formulation_.models.walls, formulation_.kernel, formulation_.eos);
+        updatePressure();
+    }
     // Validated (and their files opened) only once everything else is known to be good.
     functions_ = makeFunctionObjects<Dim>(setup.control.functions, setup.caseDir, startTime, particles_.regions);
 }
 
-template <int Dim> void Simulation<Dim>::updatePressure()
+template <int Dim>
+void Simulation<Dim>::updatePressure()
 {
     std::visit(
         [&](const auto& e) {
             auto& p = particles_;
-            const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-#pragma omp parallel for schedule(static)
-            for (std::ptrdiff_t i = 0; i < n; ++i)
-                p.pressure[static_cast<std::size_t>(i)] = e.pressure(p.density[static_cast<std::size_t>(i)]);
+            parallelFor(p.all(), [&](std::size_t i) { p.pressure[i] = e.pressure(p.density[i]); });
         },
-        eos_);
-}
-
-// Wall particles start with the pressure the fluid next to them has, extrapolated along
-// gravity (Adami, Hu & Adams 2012), so a hydrostatic start begins in balance.
-template <int Dim> void Simulation<Dim>::initialiseWallDensity()
-{
-    auto& p = particles_;
-    buildCells();
-    const double rho0 = setup_.physics.rho0;
-    std::visit(
-        [&](const auto& kernel, const auto& eos) {
-            const double radius2 = kernel.radius() * kernel.radius();
-            const double restPressure = eos.pressure(rho0);
-            for (std::size_t i = p.fluidCount; i < p.size(); ++i) {
-                double weight = 0.0, pressure = 0.0;
-                cells_.forEachCandidate(p.position[i], [&](std::size_t j, const Vector<Dim>& shift) {
-                    if (j >= p.fluidCount) return;
-                    const Vector<Dim> rwf = p.position[i] - (p.position[j] + shift);
-                    const double r2 = rwf.squaredNorm();
-                    if (r2 >= radius2) return;
-                    const double w = kernel.value(std::sqrt(r2));
-                    weight += w;
-                    pressure +=
-                        (eos.pressure(p.density[j]) - restPressure + p.density[j] * model_.gravity.dot(rwf)) * w;
-                });
-                const double gauge = weight > 0.0 ? std::max(pressure / weight, 0.0) : 0.0;
-                p.density[i] = eos.gaugeToDensity(gauge);
-            }
-        },
-        kernel_, eos_);
+        formulation_.eos);
 }
 
 // A particle outside the grid would leave the cell list incomplete: never go on with one.
-template <int Dim> void Simulation<Dim>::buildCells()
+template <int Dim>
+void Simulation<Dim>::buildCells()
 {
     const auto outside = cells_.build(particles_.position);
     if (!outside) return;
@@ -207,7 +127,8 @@ template <int Dim> void Simulation<Dim>::buildCells()
                                fmt::join(particles_.position[i].data(), particles_.position[i].data() + Dim, " ")));
 }
 
-template <int Dim> void Simulation<Dim>::checkParticles() const
+template <int Dim>
+void Simulation<Dim>::checkParticles() const
 {
     const auto& p = particles_;
     auto finite = [&](std::size_t i) {
@@ -242,7 +163,8 @@ template <int Dim> void Simulation<Dim>::checkParticles() const
     }
 }
 
-template <int Dim> void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
+template <int Dim>
+void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
 {
     {
         const PhaseTimer timer(phases_.neighbourSearch);
@@ -251,33 +173,28 @@ template <int Dim> void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
         buildCells();
     }
     const PhaseTimer timer(phases_.pairLoops);
-    if (setup_.schemes.densityEquation == DensityEquation::summation)
-        std::visit([&](const auto& kernel) { sumDensity(particles_, cells_, kernel, model_.wallsInSums); }, kernel_);
+    const Formulation<Dim>& f = formulation_;
+    if (f.models.summationDensity)
+        std::visit([&](const auto& kernel) { sumDensity(particles_, cells_, kernel, f.wallsInSums()); }, f.kernel);
     updatePressure();
-    if (setup_.schemes.walls == WallModel::adami) {
-        std::visit(
-            [&](const auto& kernel, const auto& eos) {
-                updateGeneralisedWalls(particles_, cells_, kernel, eos, model_.gravity, model_.wallPressureFloor,
-                                       walls_.viscousVelocity);
-            },
-            kernel_, eos_);
-    }
-    if (model_.conduction && setup_.schemes.wallTemperature == WallTemperature::mirrored) {
-        std::visit(
-            [&](const auto& kernel) {
-                mirrorWallTemperatures(particles_, cells_, kernel, walls_.conducts, walls_.conductionTemperature);
-            },
-            kernel_);
-    }
+    // The state of the walls and of the energy model before the pair loop (the generalised
+    // wall's extrapolation, the mirrored wall temperature).
+    std::visit(
+        [&](const auto& walls, const auto& kernel, const auto& eos) {
+            walls.beforeRates(particles_, cells_, kernel, eos, f.terms.gravity, f.terms.wallPressureFloor, walls_);
+        },
+        f.models.walls, f.kernel, f.eos);
+    std::visit([&](const auto& energy, const auto& kernel) { energy.beforeRates(particles_, cells_, kernel, walls_); },
+               f.models.energy, f.kernel);
     std::visit(
         [&](const auto& kernel, const auto& viscosity) {
-            using Visc = std::decay_t<decltype(viscosity)>;
-            computeRates<Dim, std::decay_t<decltype(kernel)>, Visc>(particles_, cells_, kernel, model_, walls_, rates);
+            computeRates(particles_, cells_, kernel, viscosity, f.terms, walls_, rates);
         },
-        kernel_, viscosity_);
+        f.kernel, f.models.viscosity);
 }
 
-template <int Dim> double Simulation<Dim>::maxFluidSpeed() const
+template <int Dim>
+double Simulation<Dim>::maxFluidSpeed() const
 {
     double speed2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : speed2)
@@ -286,7 +203,8 @@ template <int Dim> double Simulation<Dim>::maxFluidSpeed() const
     return std::sqrt(speed2);
 }
 
-template <int Dim> void Simulation<Dim>::write(std::ostream& log)
+template <int Dim>
+void Simulation<Dim>::write(std::ostream& log)
 {
     const PhaseTimer timer(phases_.output);
     const std::string name = timeName(time_, control_.timePrecision);
@@ -313,7 +231,8 @@ template <int Dim> void Simulation<Dim>::write(std::ostream& log)
 
 // Between steps, from the cell list of the last evaluation (same positions): particles,
 // their rates and the integrator's history move together.
-template <int Dim> void Simulation<Dim>::reorderParticles()
+template <int Dim>
+void Simulation<Dim>::reorderParticles()
 {
     const PhaseTimer timer(phases_.neighbourSearch);
     reordering_.compute(cells_, particles_.fluidCount, particles_.size());
@@ -326,7 +245,8 @@ template <int Dim> void Simulation<Dim>::reorderParticles()
     std::visit([&](auto& integrator) { integrator.permute(reordering_); }, integrator_);
 }
 
-template <int Dim> void Simulation<Dim>::advance(double dt)
+template <int Dim>
+void Simulation<Dim>::advance(double dt)
 {
     if (control_.reorderEvery > 0 && step_ % control_.reorderEvery == 0) reorderParticles();
     std::visit(
@@ -336,24 +256,22 @@ template <int Dim> void Simulation<Dim>::advance(double dt)
         integrator_);
     ++step_;
     time_ += dt;
-    if (setup_.schemes.densityFilter != DensityFilter::none && step_ % setup_.schemes.filterEvery == 0) {
-        const PhaseTimer timer(phases_.pairLoops);
-        std::visit(
-            [&](const auto& k) {
-                if (setup_.schemes.densityFilter == DensityFilter::mls)
-                    applyMlsFilter(particles_, cells_, k, model_.wallsInSums, scratch_);
-                else
-                    applyShepardFilter(particles_, cells_, k, model_.wallsInSums, scratch_);
-            },
-            kernel_);
-    }
+    std::visit(
+        [&](const auto& filter, const auto& kernel) {
+            if (filter.every > 0 && step_ % filter.every == 0) {
+                const PhaseTimer timer(phases_.pairLoops);
+                filter.apply(particles_, cells_, kernel, formulation_.wallsInSums(), scratch_);
+            }
+        },
+        formulation_.models.filter, formulation_.kernel);
     evaluateRates(rates_);
     checkParticles();
 }
 
 // A step that failed leaves the particles as they were before it, written as the last good
 // state, so the user can look at what went wrong and restart from just before it.
-template <int Dim> void Simulation<Dim>::writeLastGoodState(double time, long long step, std::ostream& log)
+template <int Dim>
+void Simulation<Dim>::writeLastGoodState(double time, long long step, std::ostream& log)
 {
     std::visit([&](const auto& integrator) { integrator.restoreStart(particles_); }, integrator_);
     time_ = time;
@@ -363,10 +281,13 @@ template <int Dim> void Simulation<Dim>::writeLastGoodState(double time, long lo
     write(log);
 }
 
-template <int Dim> RunSummary Simulation<Dim>::run(std::ostream& log)
+template <int Dim>
+RunSummary Simulation<Dim>::run(std::ostream& log)
 {
     const auto wallStart = Clock::now();
-    printRunHeader(log, setup_, particles_);
+    auto formulationLines = formulation_.describe();
+    formulationLines.emplace_back("Integrator", integratorChoice_.describe());
+    printRunHeader(log, setup_, particles_, formulationLines);
     writer_.emplace(setup_.caseDir, setup_.caseName);
     std::optional<WriteSchedule> schedule;
     schedule.emplace(control_, time_, 0.0);
@@ -445,7 +366,8 @@ template <int Dim> RunSummary Simulation<Dim>::run(std::ostream& log)
     return summary;
 }
 
-template <int Dim> RunSummary Simulation<Dim>::runSteps(long long steps)
+template <int Dim>
+RunSummary Simulation<Dim>::runSteps(long long steps)
 {
     const auto wallStart = Clock::now();
     phases_ = {};
@@ -458,7 +380,8 @@ template <int Dim> RunSummary Simulation<Dim>::runSteps(long long steps)
     return {time_, steps, 0, secondsSince(wallStart), phases_};
 }
 
-template <int Dim> void Simulation<Dim>::writeTime(std::ostream& log)
+template <int Dim>
+void Simulation<Dim>::writeTime(std::ostream& log)
 {
     if (!writer_) writer_.emplace(setup_.caseDir, setup_.caseName);
     write(log);

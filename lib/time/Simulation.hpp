@@ -3,17 +3,13 @@
 // writing of time directories. Applications only build it and call run().
 #include "case/CaseSetup.hpp"
 #include "formats/TimeDirectoryWriter.hpp"
-#include "formulation/EquationOfStateChoice.hpp"
+#include "formulation/Formulation.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 #include "particles/Reordering.hpp"
-#include "sph/KernelRegistry.hpp"
-#include "sph/PairModel.hpp"
-#include "time/PredictorCorrector.hpp"
-#include "time/Symplectic.hpp"
+#include "time/IntegratorRegistry.hpp"
 #include "time/TimeStepControl.hpp"
-#include "time/Verlet.hpp"
 
 #include <chrono>
 #include <iosfwd>
@@ -72,6 +68,8 @@ public:
     void writeTime(std::ostream& log);
 
     const ParticleSet<Dim>& particles() const { return particles_; }
+    const Formulation<Dim>& formulation() const { return formulation_; }
+    const IntegratorChoice& integrator() const { return integratorChoice_; }
 
 private:
     void advance(double dt);
@@ -79,7 +77,6 @@ private:
     void writeLastGoodState(double time, long long step, std::ostream& log);
     void evaluateRates(RateFields<Dim>& rates);
     void updatePressure();
-    void initialiseWallDensity();
     void checkParticles() const;
     void buildCells();
     double maxFluidSpeed() const;
@@ -88,13 +85,11 @@ private:
     const CaseSetup& setup_;
     ParticleSet<Dim> particles_;
     Vector<Dim> domainMin_, domainMax_;
-    AnyKernel<Dim> kernel_;
-    AnyViscosity viscosity_;
-    AnyEquationOfState eos_;
-    PairModel<Dim> model_;
+    Formulation<Dim> formulation_;
+    IntegratorChoice integratorChoice_;
     CellList<Dim> cells_;
     RateFields<Dim> rates_;
-    std::variant<PredictorCorrector<Dim>, Symplectic<Dim>, Verlet<Dim>> integrator_;
+    AnyIntegrator<Dim> integrator_;
     TimeStepInputs stepInputs_;
     ControlSettings control_; // may change during the run (runTimeModifiable)
     PhaseSeconds phases_;

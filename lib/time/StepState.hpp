@@ -1,7 +1,7 @@
 #pragma once
 // The evolving fields saved at the start of a step, which the integrators advance from.
 #include "particles/ParticleSet.hpp"
-#include "sph/PairModel.hpp"
+#include "sph/PairTerms.hpp"
 
 #include <algorithm>
 #include <vector>

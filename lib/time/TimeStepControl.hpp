@@ -1,9 +1,10 @@
 #pragma once
 // The adaptive time step: the smallest of the acoustic CFL on (c0 + |v|max), the force
-// criterion 0.25 sqrt(h/|a|max) (Monaghan 1992) and the viscous criterion 0.125 h^2/nu
-// (Morris, Fox & Zhu 1997), and with heat conduction 0.125 h^2/alpha, alpha = k/(rho0 Cv)
-// (Cleary & Monaghan 1999). The log names the criterion that limited the step.
+// criterion 0.25 sqrt(h/|a|max) (Monaghan 1992) and the limits the models set: the viscous
+// 0.125 h^2/nu (Morris, Fox & Zhu 1997) and, with heat conduction, 0.125 h^2/alpha,
+// alpha = k/(rho0 Cv) (Cleary & Monaghan 1999). The log names the criterion that limited the step.
 #include <cmath>
+#include <limits>
 
 namespace marea {
 
@@ -13,8 +14,9 @@ struct TimeStepChoice {
 };
 
 struct TimeStepInputs {
-    double maxCo, h, c0, nu, maxDeltaT;
-    double diffusivity = 0.0; // thermal, k/(rho0 Cv); 0 without conduction
+    double maxCo, h, c0, maxDeltaT;
+    double viscousLimit = std::numeric_limits<double>::infinity();    // of the viscosity model
+    double conductionLimit = std::numeric_limits<double>::infinity(); // of the energy model
 };
 
 inline TimeStepChoice chooseTimeStep(const TimeStepInputs& in, double maxSpeed, double maxAcceleration)
@@ -24,14 +26,8 @@ inline TimeStepChoice chooseTimeStep(const TimeStepInputs& in, double maxSpeed, 
         const double force = 0.25 * std::sqrt(in.h / maxAcceleration);
         if (force < choice.deltaT) choice = {force, "force"};
     }
-    if (in.nu > 0.0) {
-        const double viscous = 0.125 * in.h * in.h / in.nu;
-        if (viscous < choice.deltaT) choice = {viscous, "viscous"};
-    }
-    if (in.diffusivity > 0.0) {
-        const double conduction = 0.125 * in.h * in.h / in.diffusivity;
-        if (conduction < choice.deltaT) choice = {conduction, "conduction"};
-    }
+    if (in.viscousLimit < choice.deltaT) choice = {in.viscousLimit, "viscous"};
+    if (in.conductionLimit < choice.deltaT) choice = {in.conductionLimit, "conduction"};
     if (in.maxDeltaT < choice.deltaT) choice = {in.maxDeltaT, "maxDeltaT"};
     return choice;
 }

@@ -108,45 +108,6 @@ std::string cpuModel()
     return "unknown";
 }
 
-const char* integratorName(IntegratorType t)
-{
-    switch (t) {
-    case IntegratorType::predictorCorrector: return "predictorCorrector";
-    case IntegratorType::symplectic: return "symplectic";
-    case IntegratorType::verlet: return "verlet";
-    }
-    return "";
-}
-
-// Rate evaluations per step: the integrator's own (one, none for Verlet) and the one
-// Simulation::advance makes at the end of the step.
-int evaluationsPerStep(IntegratorType t)
-{
-    return t == IntegratorType::verlet ? 1 : 2;
-}
-
-const char* viscosityName(ViscosityModel v)
-{
-    switch (v) {
-    case ViscosityModel::none: return "none";
-    case ViscosityModel::morris: return "morris";
-    case ViscosityModel::artificial: return "artificial";
-    case ViscosityModel::morrisArtificial: return "morrisArtificial";
-    }
-    return "";
-}
-
-const char* wallName(WallModel w)
-{
-    switch (w) {
-    case WallModel::virtualRepulsive: return "virtualRepulsive";
-    case WallModel::virtualOnly: return "virtualOnly";
-    case WallModel::repulsiveOnly: return "repulsiveOnly";
-    case WallModel::adami: return "adami";
-    }
-    return "";
-}
-
 fs::path defaultCase()
 {
     std::error_code error;
@@ -255,8 +216,7 @@ SizeResult runSize(const Options& options, const CaseSetup& caseSetup, ParticleS
     result.fluid = static_cast<long long>(particles.fluidCount);
     result.wall = static_cast<long long>(particles.wallCount());
     const DomainBounds domain{generated.domainMin, generated.domainMax, generated.periodic};
-    const double radius =
-        std::visit([](const auto& k) { return k.radius(); }, makeKernel<2>(setup.schemes.kernel, particles.h));
+    const double radius = makeFormulation<2>(setup, particles.dx, particles.h).kernelRadius();
     const double pairs = countFluidPairs(particles, domain, radius);
     result.neighbours = pairs / static_cast<double>(particles.fluidCount);
     // Freed before the run, as wcsph frees its particles.h5 data: the peak is then what a
@@ -269,7 +229,8 @@ SizeResult runSize(const Options& options, const CaseSetup& caseSetup, ParticleS
     double neighbour = 0.0, pairLoops = 0.0, integration = 0.0, output = 0.0;
     const double total = static_cast<double>(result.total());
     // runSteps evaluates the rates once before its first step: counted in the pair figure.
-    const double evaluations = static_cast<double>(evaluationsPerStep(setup.schemes.integrator)) * options.steps + 1.0;
+    const double evaluations =
+        static_cast<double>(readIntegratorChoice(setup.schemes.dict).evaluationsPerStep()) * options.steps + 1.0;
     std::vector<double> pairRates;
     for (int r = 0; r < options.repeats; ++r) {
         const RunSummary s = simulation.runSteps(options.steps);
@@ -365,19 +326,15 @@ std::string mega(double v)
 
 void printHeader(const Options& options, const CaseSetup& setup, const ParticleSettings& settings)
 {
-    const auto& s = setup.schemes;
+    const IntegratorChoice integrator = readIntegratorChoice(setup.schemes.dict);
     fmt::print("marea {} benchmark: 2D dam break of {}\n", MAREA_VERSION, options.caseDir.string());
     fmt::print("Machine     : {}, {} logical cores, omp_get_max_threads() = {}\n", cpuModel(),
                std::thread::hardware_concurrency(), omp_get_max_threads());
-    fmt::print("Formulation : kernel {}, hdx {}, {} density{}, viscosity {} (alpha {}, beta {}), walls {}, "
-               "XSPH {}, integrator {} ({} rate evaluations per step)\n",
-               s.kernel, settings.hdx, s.densityEquation == DensityEquation::summation ? "summation" : "continuity",
-               s.densityFilter == DensityFilter::none
-                   ? std::string()
-                   : fmt::format(" + {} filter every {}", s.densityFilter == DensityFilter::shepard ? "Shepard" : "MLS",
-                                 s.filterEvery),
-               viscosityName(s.viscosity), s.alpha, s.beta, wallName(s.walls), s.xsphEpsilon,
-               integratorName(s.integrator), evaluationsPerStep(s.integrator));
+    fmt::print("Spacing     : hdx {}\n", settings.hdx);
+    for (const auto& [label, text] : makeFormulation<2>(setup, settings.dx, settings.hdx * settings.dx).describe())
+        fmt::print("{:<12}: {}\n", label, text);
+    fmt::print("Integrator  : {} ({} rate evaluations per step)\n", integrator.describe(),
+               integrator.evaluationsPerStep());
     fmt::print("Physics     : rho0 {}, c0 {}, maxCo {}; fluid column area / N gives dx^2\n", setup.physics.rho0,
                setup.physics.c0, setup.control.maxCo);
     fmt::print("Run         : {} warm-up steps, then {} repeats of {} steps{}; figures are medians of the repeats\n",
@@ -512,10 +469,9 @@ int main(int argc, char** argv)
         const ParticleSettings settings = readParticleDict(options.caseDir);
         if (settings.dimension != 2) throw std::runtime_error("the benchmark case must be 2D");
         const double rho0 = readReferenceDensity(options.caseDir);
-        CaseSetup setup = readCase(options.caseDir, 2, {});
-        if (options.integrator == "predictorCorrector") setup.schemes.integrator = IntegratorType::predictorCorrector;
-        if (options.integrator == "symplectic") setup.schemes.integrator = IntegratorType::symplectic;
-        if (options.integrator == "verlet") setup.schemes.integrator = IntegratorType::verlet;
+        OverrideMap overrides;
+        if (!options.integrator.empty()) addOverride(overrides, "sphSchemes/integrator/type=" + options.integrator);
+        CaseSetup setup = readCase(options.caseDir, 2, overrides);
 
         std::vector<int> threadCounts = options.threadsScan;
         if (threadCounts.empty()) threadCounts.push_back(options.threads);

@@ -3,6 +3,7 @@
 // particles per region, dx, h, c0, the first time step, the number of steps and writes, and
 // a rough run time. Exit status: 0 the case is good, 1 bad input (the message says what).
 #include "case/CaseSetup.hpp"
+#include "formulation/Formulation.hpp"
 #include "case/CommandLine.hpp"
 #include "case/ParticleDict.hpp"
 #include "core/InputError.hpp"
@@ -29,6 +30,17 @@ namespace fs = std::filesystem;
 using marea::InputError;
 
 namespace {
+
+struct ModelLimits {
+    double viscous, conduction;
+};
+
+template <int Dim>
+ModelLimits modelLimits(const marea::CaseSetup& setup, double dx, double h)
+{
+    const marea::Formulation<Dim> f = marea::makeFormulation<Dim>(setup, dx, h);
+    return {f.viscousTimeStepLimit(), f.conductionTimeStepLimit()};
+}
 
 // A measured order of magnitude of wcsph on one core (2-D dam break, cubic spline); the
 // real figure depends on the kernel, the neighbour count and the machine.
@@ -155,15 +167,19 @@ void check(const fs::path& caseDir, const std::vector<std::string>& sets)
     const double h = file.h > 0.0 ? file.h : settings.h();
     double gravity = 0.0;
     for (const double g : setup.gravity) gravity += g * g;
-    const bool morris = setup.schemes.viscosity == marea::ViscosityModel::morris ||
-                        setup.schemes.viscosity == marea::ViscosityModel::morrisArtificial;
-    const marea::TimeStepChoice estimate = marea::chooseTimeStep(
-        {c.maxCo, h, setup.physics.c0, morris ? setup.physics.nu : 0.0, c.maxDeltaT}, 0.0, std::sqrt(gravity));
+    // The solver's own formulation: its models read their entries (a bad one stops here) and give
+    // the time-step limits wcsph applies.
+    const ModelLimits limits = file.dimension == 3 ? modelLimits<3>(setup, file.dx, h) : modelLimits<2>(setup, file.dx, h);
+    marea::TimeStepInputs inputs{c.maxCo, h, setup.physics.c0, c.maxDeltaT};
+    inputs.viscousLimit = limits.viscous;
+    inputs.conductionLimit = limits.conduction;
+    const marea::TimeStepChoice estimate = marea::chooseTimeStep(inputs, 0.0, std::sqrt(gravity));
     const double dt = c.adjustTimeStep ? estimate.deltaT : c.deltaT;
     fmt::print("dimension {}, dx = {}, h = {}, c0 = {} m/s, rho0 = {}\n", file.dimension, file.dx, h, setup.physics.c0,
                setup.physics.rho0);
     fmt::print("Time step: maxCo h / c0 = {:.4g} s", c.maxCo * h / setup.physics.c0);
-    if (morris) fmt::print(", viscous 0.125 h^2 / nu = {:.4g} s", 0.125 * h * h / setup.physics.nu);
+    if (std::isfinite(limits.viscous)) fmt::print(", viscous {:.4g} s", limits.viscous);
+    if (std::isfinite(limits.conduction)) fmt::print(", conduction {:.4g} s", limits.conduction);
     if (c.adjustTimeStep)
         fmt::print("\n    first step {:.4g} s (limited by {}; adjusted as the run goes)\n", dt, estimate.criterion);
     else

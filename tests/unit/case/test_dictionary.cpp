@@ -85,75 +85,6 @@ TEST(Dictionary, MalformedYamlNamesLine)
     EXPECT_GE(e.line(), 2);
 }
 
-TEST(Dictionary, BadChoiceListsValidOnes)
-{
-    const auto e = errorOf(
-        [] { parseSphSchemes(Dictionary::fromString("kernel: { type: cubicSpilne }\n", "system/sphSchemes")); });
-    EXPECT_EQ(e.key(), "kernel.type");
-    EXPECT_NE(std::string(e.what()).find("wendlandC2"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("did you mean 'cubicSpline'"), std::string::npos);
-}
-
-TEST(Dictionary, CoefficientOutOfRange)
-{
-    auto e =
-        errorOf([] { parseSphSchemes(Dictionary::fromString("viscosity: { type: artificial, alpha: -0.1 }\n", "s")); });
-    EXPECT_EQ(e.key(), "viscosity.alpha");
-    e = errorOf([] { parseSphSchemes(Dictionary::fromString("xsph: { epsilon: 1.5 }\n", "s")); });
-    EXPECT_EQ(e.key(), "xsph.epsilon");
-}
-
-TEST(Dictionary, WallTemperatureDefaultsToWhereTheWallParticlesAre)
-{
-    auto schemes = [](const std::string& text) {
-        return parseSphSchemes(Dictionary::fromString(text, "system/sphSchemes"));
-    };
-    // adami walls are lattice rows behind the wall surface: mirrored; the seed's walls sit on it: fixed.
-    EXPECT_EQ(schemes("walls: { type: adami }\nenergy: { type: conduction }\n").wallTemperature,
-              WallTemperature::mirrored);
-    EXPECT_EQ(schemes("energy: { type: conduction }\n").wallTemperature, WallTemperature::fixed);
-    EXPECT_EQ(schemes("walls: { type: adami }\nenergy: { type: conduction, wallTemperature: fixed }\n").wallTemperature,
-              WallTemperature::fixed);
-    EXPECT_EQ(schemes("energy: { type: conduction, wallTemperature: mirrored }\n").wallTemperature,
-              WallTemperature::mirrored);
-
-    auto e = errorOf(
-        [&] { schemes("kernel: { type: cubicSpline }\nenergy:\n  type: conduction\n  wallTemperature: mirror\n"); });
-    EXPECT_EQ(e.file(), "system/sphSchemes");
-    EXPECT_EQ(e.line(), 4);
-    EXPECT_EQ(e.key(), "energy.wallTemperature");
-    EXPECT_NE(std::string(e.what()).find("mirrored, fixed"), std::string::npos);
-    e = errorOf([&] { schemes("energy: { type: none, wallTemperature: fixed }\n"); }); // only with conduction
-    EXPECT_EQ(e.key(), "energy.wallTemperature");
-}
-
-TEST(Dictionary, TransportVelocityNeedsSummationAndAPositivePressure)
-{
-    const std::string summation = "density: { equation: summation }\n";
-    const auto s =
-        parseSphSchemes(Dictionary::fromString(summation + "transportVelocity: { backgroundPressure: 1000 }\n", "s"));
-    EXPECT_EQ(s.transportBackgroundPressure, 1000.0);
-    EXPECT_EQ(parseSphSchemes(Dictionary::fromString(summation, "s")).transportBackgroundPressure, 0.0);
-
-    auto e = errorOf([&] {
-        parseSphSchemes(Dictionary::fromString(summation + "transportVelocity: { backgroundPressure: 0 }\n", "s"));
-    });
-    EXPECT_EQ(e.key(), "transportVelocity.backgroundPressure");
-    e = errorOf([&] {
-        parseSphSchemes(Dictionary::fromString(summation + "transportVelocity: { backgroundPresure: 1 }\n", "s"));
-    });
-    EXPECT_EQ(e.key(), "transportVelocity.backgroundPresure");
-    EXPECT_NE(std::string(e.what()).find("did you mean 'backgroundPressure'"), std::string::npos);
-    e = errorOf([] {
-        parseSphSchemes(Dictionary::fromString(
-            "kernel: { type: quinticSpline }\ntransportVelocity: { backgroundPressure: 1 }\n", "system/sphSchemes"));
-    });
-    EXPECT_EQ(e.file(), "system/sphSchemes");
-    EXPECT_EQ(e.line(), 2);
-    EXPECT_EQ(e.key(), "transportVelocity");
-    EXPECT_NE(e.problem().find("summation"), std::string::npos);
-}
-
 TEST(Dictionary, VectorsInBothNotations)
 {
     const auto d = Dictionary::fromString("a: (0 -9.81)\nb: [1, 2.5]\nc: (1, 2, 3)\nd: (1 x)\n", "t");
@@ -172,7 +103,7 @@ TEST(Dictionary, OverridesReplaceNestedEntries)
         std::ofstream(dir / "system" / "sphSchemes") << "kernel: { type: cubicSpline }\n";
         std::ofstream(dir / "system" / "controlDict") << goodControl;
     }
-    EXPECT_EQ(readSphSchemes(dir, {{"kernel/type", "wendlandC2"}}).kernel, "wendlandC2");
+    EXPECT_EQ(readSphSchemes(dir, {{"kernel/type", "wendlandC2"}}).dict.subDict("kernel").getString("type"), "wendlandC2");
     EXPECT_DOUBLE_EQ(readControlDict(dir, {{"endTime", "0.25"}}).endTime, 0.25);
     std::filesystem::remove_all(dir);
 }

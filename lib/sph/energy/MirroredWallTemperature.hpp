@@ -9,40 +9,33 @@
 // in a cavity dx wider; mirrored, the boundary is the surface, midway between the first wall
 // and fluid rows. A wall particle with no fluid in reach keeps T_w; adiabatic ones (which
 // the sum never sees) are left at T_w too.
+#include "core/ParallelFor.hpp"
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 
-#include <cmath>
 #include <cstdint>
 #include <vector>
 
 namespace marea {
 
+// conducts and conductionTemperature are indexed like the particles.
 template <int Dim, class Kernel>
 void mirrorWallTemperatures(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel,
                             const std::vector<std::uint8_t>& conducts, std::vector<double>& conductionTemperature)
 {
-    const double radius2 = kernel.radius() * kernel.radius();
-    const std::ptrdiff_t first = static_cast<std::ptrdiff_t>(p.fluidCount);
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::ptrdiff_t ii = first; ii < n; ++ii) {
-        const std::size_t w = static_cast<std::size_t>(ii);
-        const std::size_t k = w - p.fluidCount;
+    parallelForDynamic(p.walls(), [&](std::size_t w) {
         const double Tw = p.temperature[w];
         double weight = 0.0, excess = 0.0;
-        if (conducts[k]) {
-            cells.forEachCandidate(p.position[w], [&](std::size_t f, const Vector<Dim>& shift) {
-                if (f >= p.fluidCount) return;
-                const double r2 = (p.position[w] - (p.position[f] + shift)).squaredNorm();
-                if (r2 >= radius2) return;
-                const double W = kernel.value(std::sqrt(r2));
+        if (conducts[w]) {
+            cells.forEachNeighbour(p.position[w], [&](std::size_t f, const Vector<Dim>&, double r) {
+                if (!p.isFluid(f)) return;
+                const double W = kernel.value(r);
                 weight += W;
                 excess += W * (p.temperature[f] - Tw);
             });
         }
-        conductionTemperature[k] = weight > 0.0 ? Tw - excess / weight : Tw;
-    }
+        conductionTemperature[w] = weight > 0.0 ? Tw - excess / weight : Tw;
+    });
 }
 
 } // namespace marea

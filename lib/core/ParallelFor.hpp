@@ -1,0 +1,45 @@
+#pragma once
+// The one place loops over particles meet the threads: OpenMP serves them today; a GPU backend
+// (Kokkos, SYCL) replaces these bodies and nothing else. Each particle's work is independent
+// (it gathers its own sums), so any schedule gives the same result bit for bit.
+#include "core/IndexRange.hpp"
+
+#include <algorithm>
+#include <cstddef>
+
+namespace marea {
+
+// f(i) for every i of range, in equal blocks per thread (uniform work per index).
+template <class F>
+void parallelFor(IndexRange range, F&& f)
+{
+    const std::ptrdiff_t begin = static_cast<std::ptrdiff_t>(range.begin);
+    const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(range.end);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = begin; i < end; ++i) f(static_cast<std::size_t>(i));
+}
+
+// f(i) for every i of range, handed out in chunks (work per index varies: neighbour loops).
+template <class F>
+void parallelForDynamic(IndexRange range, F&& f)
+{
+    const std::ptrdiff_t begin = static_cast<std::ptrdiff_t>(range.begin);
+    const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(range.end);
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::ptrdiff_t i = begin; i < end; ++i) f(static_cast<std::size_t>(i));
+}
+
+// The largest f(i) over range (0 when empty), with the neighbour loops' schedule. A maximum is
+// exact, so it does not depend on the thread count.
+template <class F>
+double parallelMaxDynamic(IndexRange range, F&& f)
+{
+    const std::ptrdiff_t begin = static_cast<std::ptrdiff_t>(range.begin);
+    const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(range.end);
+    double largest = 0.0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(max : largest)
+    for (std::ptrdiff_t i = begin; i < end; ++i) largest = std::max(largest, f(static_cast<std::size_t>(i)));
+    return largest;
+}
+
+} // namespace marea

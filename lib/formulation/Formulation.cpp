@@ -1,0 +1,70 @@
+#include "formulation/Formulation.hpp"
+
+#include <fmt/format.h>
+
+namespace marea {
+
+namespace {
+
+template <class Variant>
+std::string describeModel(const Variant& v)
+{
+    return std::visit([](const auto& m) { return m.describe(); }, v);
+}
+
+template <int Dim>
+Vector<Dim> toVector(const std::vector<double>& v)
+{
+    Vector<Dim> out = Vector<Dim>::Zero();
+    for (int d = 0; d < Dim && static_cast<std::size_t>(d) < v.size(); ++d) out[d] = v[static_cast<std::size_t>(d)];
+    return out;
+}
+
+} // namespace
+
+template <int Dim>
+std::vector<std::pair<std::string, std::string>> Formulation<Dim>::describe() const
+{
+    const SchemeModels& m = models;
+    std::vector<std::pair<std::string, std::string>> lines;
+    lines.emplace_back("Kernel", m.kernel);
+    std::string density = m.summationDensity ? "summation" : "continuity";
+    if (!std::holds_alternative<NoFilter>(m.filter)) density += ", " + describeModel(m.filter);
+    if (!std::holds_alternative<NoDensityDiffusion>(m.diffusion))
+        density += ", delta-SPH " + describeModel(m.diffusion);
+    lines.emplace_back("Density", density);
+    lines.emplace_back("Viscosity", describeModel(m.viscosity));
+    lines.emplace_back("Walls", describeModel(m.walls));
+    if (m.xsphEpsilon > 0.0) lines.emplace_back("XSPH", fmt::format("epsilon {:g}", m.xsphEpsilon));
+    if (m.backgroundPressure > 0.0)
+        lines.emplace_back("Transport", fmt::format("transport velocity (Adami, Hu & Adams 2013), background "
+                                                    "pressure {:.6g} Pa",
+                                                    m.backgroundPressure));
+    if (!std::holds_alternative<NoEnergy>(m.energy)) lines.emplace_back("Energy", describeModel(m.energy));
+    return lines;
+}
+
+template <int Dim>
+Formulation<Dim> makeFormulation(const CaseSetup& setup, double dx, double h)
+{
+    Formulation<Dim> f{readSchemeModels(setup.schemes.dict, modelContextOf(setup, Dim, dx, h)),
+                       makeKernel<Dim>("cubicSpline", h), makeEquationOfState(setup.physics), {}};
+    f.kernel = makeKernel<Dim>(f.models.kernel, h);
+    PairTerms<Dim>& t = f.terms;
+    t.eta2 = 0.01 * h * h;
+    t.gravity = toVector<Dim>(setup.gravity);
+    t.xsphEpsilon = f.models.xsphEpsilon;
+    t.backgroundPressure = f.models.backgroundPressure;
+    t.wallPressureFloor = t.transportVelocity() ? -f.models.backgroundPressure : 0.0;
+    std::visit([&](const auto& m) { m.configure(t); }, f.models.walls);
+    std::visit([&](const auto& m) { m.configure(t); }, f.models.diffusion); // after gravity: Fourtakas uses it
+    std::visit([&](const auto& m) { m.configure(t); }, f.models.energy);
+    return f;
+}
+
+template struct Formulation<2>;
+template struct Formulation<3>;
+template Formulation<2> makeFormulation<2>(const CaseSetup&, double, double);
+template Formulation<3> makeFormulation<3>(const CaseSetup&, double, double);
+
+} // namespace marea

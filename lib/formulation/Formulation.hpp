@@ -1,0 +1,50 @@
+#pragma once
+// The formulation of a run: the model of every choice of system/sphSchemes (and the equation of
+// state of constant/physicalProperties), built once at start, and the plain numbers of the pair
+// loop's terms that they set up. The solver visits the variants outside the pair loop.
+#include "case/CaseSetup.hpp"
+#include "formulation/EquationOfStateChoice.hpp"
+#include "formulation/SchemeModels.hpp"
+#include "sph/KernelRegistry.hpp"
+#include "sph/PairTerms.hpp"
+
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace marea {
+
+template <int Dim>
+struct Formulation {
+    SchemeModels models;
+    AnyKernel<Dim> kernel;
+    AnyEquationOfState eos;
+    PairTerms<Dim> terms;
+
+    // The stability limits the models set on the time step (infinite where none).
+    double viscousTimeStepLimit() const
+    {
+        return std::visit([](const auto& m) { return m.maxTimeStep(); }, models.viscosity);
+    }
+    double conductionTimeStepLimit() const
+    {
+        return std::visit([](const auto& m) { return m.maxTimeStep(); }, models.energy);
+    }
+    double kernelRadius() const
+    {
+        return std::visit([](const auto& k) { return k.radius(); }, kernel);
+    }
+    // Do wall particles take part in the sums (and so in the density filters)?
+    bool wallsInSums() const { return terms.wallsInSums; }
+
+    // One line per choice for the log's header: (label, description).
+    std::vector<std::pair<std::string, std::string>> describe() const;
+};
+
+// The formulation of a case for particles of spacing dx and smoothing length h; the models read
+// their entries here, so a bad one stops the run before anything is written.
+template <int Dim>
+Formulation<Dim> makeFormulation(const CaseSetup& setup, double dx, double h);
+
+} // namespace marea

@@ -1,0 +1,34 @@
+#pragma once
+// The models a case may name in system/sphSchemes, one list per choice. Adding a model is one
+// file in lib/sph (its type: name, keys, read, and what its choice asks of it, see the base of each
+// choice) and its name in one of these lists (docs/adding-a-model.md shows one, step by step).
+// Kernels are listed in sph/KernelRegistry.hpp, integrators in time/IntegratorRegistry.hpp.
+#include "formulation/ModelList.hpp"
+#include "sph/density/DensityDiffusionModels.hpp"
+#include "sph/density/MlsFilter.hpp"
+#include "sph/density/NoFilter.hpp"
+#include "sph/density/ShepardFilter.hpp"
+#include "sph/energy/EnergyModels.hpp"
+#include "sph/viscosity/ArtificialViscosity.hpp"
+#include "sph/viscosity/MorrisArtificialViscosity.hpp"
+#include "sph/viscosity/MorrisViscosity.hpp"
+#include "sph/viscosity/NoViscosity.hpp"
+#include "sph/walls/GeneralisedWalls.hpp"
+#include "sph/walls/VirtualWalls.hpp"
+
+namespace marea {
+
+// A template parameter of the pair loop (each one compiles the loop once per kernel).
+using Viscosities = ModelList<NoViscosity, MorrisViscosity, ArtificialViscosity, MorrisArtificialViscosity>;
+using WallModels = ModelList<VirtualRepulsiveWalls, VirtualWalls, RepulsiveWalls, GeneralisedWalls>;
+using DensityFilters = ModelList<NoFilter, ShepardFilter, MlsFilter>;
+using DensityDiffusions = ModelList<NoDensityDiffusion, MolteniColagrossiDiffusion, FourtakasDiffusion>;
+using EnergyModels = ModelList<NoEnergy, HeatConduction>;
+
+using AnyViscosity = Viscosities::Variant;
+using AnyWallModel = WallModels::Variant;
+using AnyDensityFilter = DensityFilters::Variant;
+using AnyDensityDiffusion = DensityDiffusions::Variant;
+using AnyEnergyModel = EnergyModels::Variant;
+
+} // namespace marea

@@ -1,0 +1,34 @@
+#pragma once
+// The formulation a case chose in system/sphSchemes, read into model types (each model reads its
+// own entries) and checked as a whole before anything runs.
+#include "case/CaseSetup.hpp"
+#include "case/Dictionary.hpp"
+#include "formulation/Registries.hpp"
+#include "sph/ModelContext.hpp"
+
+#include <string>
+
+namespace marea {
+
+struct SchemeModels {
+    std::string kernel = "cubicSpline"; // a name of sph/KernelRegistry.hpp
+    AnyViscosity viscosity = ArtificialViscosity{};
+    AnyWallModel walls = VirtualRepulsiveWalls{};
+    bool summationDensity = false;      // density: { equation: summation } (else continuity)
+    AnyDensityFilter filter = NoFilter{};
+    AnyDensityDiffusion diffusion = NoDensityDiffusion{};
+    AnyEnergyModel energy = NoEnergy{};
+    double xsphEpsilon = 0.0;           // eq. 32 of the paper; 0 switches XSPH off
+    // Transport-velocity formulation (Adami, Hu & Adams 2013): the background pressure p_b that
+    // keeps the particles evenly spread; 0 switches the formulation off.
+    double backgroundPressure = 0.0;
+};
+
+// sphSchemes as the models it names; context gives them the case's numbers.
+SchemeModels readSchemeModels(const Dictionary& sphSchemes, const ModelContext& context);
+
+// The numbers the models may need: the case's physical properties, the particles' spacing and
+// smoothing length.
+ModelContext modelContextOf(const CaseSetup& setup, int dimension, double dx, double h);
+
+} // namespace marea

@@ -1,0 +1,30 @@
+#pragma once
+// Morris's laminar term and Monaghan's artificial viscosity together: the physical viscosity of a
+// low-Re flow with the artificial term's damping of the acoustic noise.
+#include "sph/viscosity/ArtificialViscosity.hpp"
+#include "sph/viscosity/MorrisViscosity.hpp"
+
+namespace marea {
+
+struct MorrisArtificialViscosity : ViscosityModel {
+    static constexpr const char* name = "morrisArtificial";
+    static std::vector<std::string> keys() { return {"alpha", "beta"}; }
+    static constexpr bool laminar = true;
+    MorrisViscosity morris;
+    ArtificialViscosity artificial;
+
+    static MorrisArtificialViscosity read(const ModelEntries& e, const ModelContext& c)
+    {
+        return {{}, MorrisViscosity::read(e, c), ArtificialViscosity::read(e, c)};
+    }
+    std::string describe() const { return morris.describe() + " + " + artificial.describe(); }
+    double maxTimeStep() const { return morris.maxTimeStep(); }
+
+    double pi(double rhoi, double rhoj, double vDotR, double r2) const { return artificial.pi(rhoi, rhoj, vDotR, r2); }
+    double laminarFactor(double mj, double rhoi, double rhoj, double rDotGrad, double r2) const
+    {
+        return morris.laminarFactor(mj, rhoi, rhoj, rDotGrad, r2);
+    }
+};
+
+} // namespace marea

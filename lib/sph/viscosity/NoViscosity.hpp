@@ -1,0 +1,17 @@
+#pragma once
+// No viscosity: the Euler equations (the paper's inviscid circular patch).
+#include "sph/viscosity/ViscosityModel.hpp"
+
+namespace marea {
+
+struct NoViscosity : ViscosityModel {
+    static constexpr const char* name = "none";
+    static constexpr bool laminar = false;
+
+    static NoViscosity read(const ModelEntries&, const ModelContext&) { return {}; }
+    std::string describe() const { return "none (Euler)"; }
+    double pi(double, double, double, double) const { return 0.0; }
+    double laminarFactor(double, double, double, double, double) const { return 0.0; }
+};
+
+} // namespace marea
