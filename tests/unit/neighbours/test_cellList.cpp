@@ -1,9 +1,15 @@
-// The cell list finds exactly the neighbours a brute-force search finds.
+// The cell list finds exactly the neighbours a brute-force search finds, and sorts the
+// particles cell by cell in index order on any thread count.
 #include "neighbours/CellList.hpp"
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <optional>
 #include <random>
 
 using namespace marea;
@@ -89,4 +95,175 @@ TEST(CellList, PeriodicMatchesMinimumImage)
     Vector<2> outside(1.25, 0.2);
     cells.wrap(outside);
     EXPECT_NEAR(outside[0], 0.25, 1e-15);
+}
+
+// The order of sortedIndices() (after Cabana's tstLinkedCellList, which checks its binning
+// against the cell of each particle): cell by cell in the grid's order (axis 0 fastest), and
+// within a cell by particle index; with empty and partly filled cells, on any thread count.
+namespace {
+
+// Particles placed inside known cells of a grid of cellSize over [0, cells[d] cellSize):
+// `perCell[c]` particles in cell c (zero leaves it empty), each away from the cell's faces so
+// its cell does not hang on round-off, in a shuffled index order.
+template <int Dim> struct Placed {
+    std::vector<Vector<Dim>> x;
+    std::vector<std::int64_t> cell; // of each particle
+};
+
+template <int Dim>
+Placed<Dim> placeInCells(const std::array<int, Dim>& cells, double cellSize, const std::vector<int>& perCell,
+                         unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> inside(0.05, 0.95);
+    Placed<Dim> out;
+    for (std::size_t c = 0; c < perCell.size(); ++c)
+        for (int k = 0; k < perCell[c]; ++k) {
+            Vector<Dim> p;
+            for (int d = 0, rest = static_cast<int>(c); d < Dim; rest /= cells[d], ++d)
+                p[d] = (rest % cells[d] + inside(rng)) * cellSize;
+            out.x.push_back(p);
+            out.cell.push_back(static_cast<std::int64_t>(c));
+        }
+    std::vector<std::size_t> order(out.x.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::shuffle(order.begin(), order.end(), rng);
+    Placed<Dim> shuffled;
+    for (const std::size_t i : order) {
+        shuffled.x.push_back(out.x[i]);
+        shuffled.cell.push_back(out.cell[i]);
+    }
+    return shuffled;
+}
+
+// The expected order: indices sorted by (cell, index).
+template <int Dim> std::vector<std::uint32_t> expectedOrder(const Placed<Dim>& placed)
+{
+    std::vector<std::uint32_t> order(placed.x.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return placed.cell[a] < placed.cell[b]; });
+    return order;
+}
+
+// A random filling: about a third of the cells empty, the others with 1 to 6 particles.
+std::vector<int> randomFilling(std::size_t cellCount, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> count(-3, 6);
+    std::vector<int> perCell(cellCount);
+    for (auto& n : perCell) n = std::max(count(rng), 0);
+    return perCell;
+}
+
+// Runs f with n OpenMP threads, then restores the previous count.
+template <class F> void withThreads(int n, F&& f)
+{
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(n);
+    f();
+    omp_set_num_threads(before);
+}
+
+} // namespace
+
+TEST(CellList, SortedIndicesCellByCellThenByIndex2D)
+{
+    const std::array<int, 2> grid{13, 7};
+    const double cellSize = 0.1;
+    const auto placed = placeInCells<2>(grid, cellSize, randomFilling(13 * 7, 4), 8);
+    for (const int cellsPerRadius : {1, 2}) {
+        CellList<2> cells(Vector<2>::Zero(), Vector<2>(13 * cellSize, 7 * cellSize), cellsPerRadius * cellSize, {},
+                          cellsPerRadius);
+        ASSERT_EQ(cells.cellCount(), 13 * 7);
+        ASSERT_FALSE(cells.build(placed.x));
+        EXPECT_EQ(cells.sortedIndices(), expectedOrder(placed)) << cellsPerRadius << " cells per radius";
+    }
+}
+
+TEST(CellList, SortedIndicesCellByCellThenByIndex3D)
+{
+    const std::array<int, 3> grid{5, 4, 6};
+    const double cellSize = 0.25;
+    const auto placed = placeInCells<3>(grid, cellSize, randomFilling(5 * 4 * 6, 9), 10);
+    CellList<3> cells(Vector<3>::Zero(), Vector<3>(5, 4, 6) * cellSize, cellSize);
+    ASSERT_EQ(cells.cellCount(), 5 * 4 * 6);
+    ASSERT_FALSE(cells.build(placed.x));
+    EXPECT_EQ(cells.sortedIndices(), expectedOrder(placed));
+}
+
+// Empty and partly filled grids: no particle at all, all in one corner cell, only the last
+// cell, and a rebuild with fewer particles after a full one (the cell starts of the first
+// build must not leak into the second).
+TEST(CellList, EmptyAndPartlyFilledCells)
+{
+    const std::array<int, 2> grid{6, 5};
+    const double cellSize = 0.2;
+    CellList<2> cells(Vector<2>::Zero(), Vector<2>(6 * cellSize, 5 * cellSize), cellSize);
+    ASSERT_FALSE(cells.build({}));
+    EXPECT_TRUE(cells.sortedIndices().empty());
+    int visited = 0;
+    cells.forEachCandidate(Vector<2>(0.5, 0.5), [&](std::size_t, const Vector<2>&) { ++visited; });
+    EXPECT_EQ(visited, 0) << "an empty grid has no candidates";
+
+    auto check = [&](const std::vector<int>& perCell, unsigned seed) {
+        const auto placed = placeInCells<2>(grid, cellSize, perCell, seed);
+        ASSERT_FALSE(cells.build(placed.x));
+        EXPECT_EQ(cells.sortedIndices(), expectedOrder(placed));
+        // Every candidate of a point is in one of the 3 x 3 cells around it, and all of those
+        // cells' particles are candidates, once each.
+        for (std::size_t i = 0; i < placed.x.size(); ++i) {
+            std::vector<std::size_t> found, expected;
+            cells.forEachCandidate(placed.x[i], [&](std::size_t j, const Vector<2>&) { found.push_back(j); });
+            const std::int64_t ci = placed.cell[i] % grid[0], cj = placed.cell[i] / grid[0];
+            for (std::size_t j = 0; j < placed.x.size(); ++j) {
+                const std::int64_t cx = placed.cell[j] % grid[0], cy = placed.cell[j] / grid[0];
+                if (std::abs(cx - ci) <= 1 && std::abs(cy - cj) <= 1) expected.push_back(j);
+            }
+            std::sort(found.begin(), found.end());
+            EXPECT_EQ(found, expected) << "particle " << i;
+        }
+    };
+    std::vector<int> corner(30, 0), last(30, 0), full(30, 3), sparse(30, 0);
+    corner[0] = 5;
+    last[29] = 4;
+    sparse[7] = 1;
+    sparse[22] = 2;
+    check(corner, 1);
+    check(last, 2);
+    check(full, 3);
+    check(sparse, 4); // after the full build
+}
+
+// The cell of each particle is found in parallel and the cell starts are zeroed and summed on
+// all threads: 1, 2 and 3 threads give the same order, bit for bit, on grids of more and
+// fewer cells than threads times particles, and report the same (lowest) particle outside.
+TEST(CellList, SameOrderOnOneTwoAndThreeThreads)
+{
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<double> coordinate(0.0, 1.0);
+    const std::vector<std::pair<double, std::int64_t>> grids{{0.013, 154 * 154}, {0.07, 29 * 29}, {0.9, 9}, {2.5, 1}};
+    for (const auto& [radius, cellCount] : grids) {
+        std::vector<Vector<2>> x(5000);
+        for (auto& p : x) p = Vector<2>(coordinate(rng), coordinate(rng));
+        std::vector<std::vector<std::uint32_t>> orders;
+        for (const int threads : {1, 2, 3})
+            withThreads(threads, [&] {
+                CellList<2> cells(Vector<2>::Zero(), Vector<2>::Ones(), radius, {}, 2);
+                ASSERT_EQ(cells.cellCount(), cellCount);
+                ASSERT_FALSE(cells.build(x));
+                orders.push_back(cells.sortedIndices());
+            });
+        ASSERT_EQ(orders.size(), 3u);
+        EXPECT_EQ(orders[0], orders[1]) << "radius " << radius;
+        EXPECT_EQ(orders[0], orders[2]) << "radius " << radius;
+    }
+    std::vector<Vector<2>> x(4000, Vector<2>(0.5, 0.5));
+    x[3100] = Vector<2>(2.0, 0.5); // in the second thread's half
+    x[1700] = Vector<2>(0.5, -1.0);
+    for (const int threads : {1, 2})
+        withThreads(threads, [&] {
+            CellList<2> cells(Vector<2>::Zero(), Vector<2>::Ones(), 0.1);
+            EXPECT_EQ(cells.build(x), std::optional<std::size_t>(1700)) << threads << " threads";
+        });
 }

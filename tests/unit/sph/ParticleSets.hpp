@@ -1,5 +1,6 @@
 #pragma once
-// Particle sets the pair-loop tests start from: a square lattice and a random cloud.
+// Particle sets the pair-loop tests start from: a square lattice, a random cloud, a jittered
+// lattice and wall layers beside it.
 #include "particles/ParticleSet.hpp"
 #include "sph/EquationOfState.hpp"
 
@@ -59,6 +60,75 @@ template <int Dim> ParticleSet<Dim> randomFluid(std::size_t n, double dx, unsign
     p.dx = dx;
     p.h = 1.333 * dx;
     return p;
+}
+
+// A cube of n^Dim fluid particles on a lattice of spacing dx (sites at (k + 0.5) dx), each
+// coordinate moved by up to `jitter` dx, with random velocities in [-0.5, 0.5) m/s, masses
+// within 10% and densities within 2% of water's, and the Tait pressure of their density
+// (negative below rho0).
+template <int Dim> ParticleSet<Dim> jitteredLattice(int n, double dx, double jitter, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const TaitEquation eos{1000.0, 20.0, 7.0, 0.0};
+    ParticleSet<Dim> p;
+    int sites = 1;
+    for (int d = 0; d < Dim; ++d) sites *= n;
+    for (int k = 0; k < sites; ++k) {
+        Vector<Dim> x, v;
+        for (int d = 0, rest = k; d < Dim; ++d, rest /= n) {
+            x[d] = (rest % n + 0.5 + jitter * (2.0 * unit(rng) - 1.0)) * dx;
+            v[d] = unit(rng) - 0.5;
+        }
+        p.position.push_back(x);
+        p.velocity.push_back(v);
+        p.normal.push_back(Vector<Dim>::Zero());
+        p.mass.push_back(1000.0 * std::pow(dx, Dim) * (0.9 + 0.2 * unit(rng)));
+        p.density.push_back(1000.0 * (0.98 + 0.04 * unit(rng)));
+        p.pressure.push_back(eos.pressure(p.density.back()));
+        p.id.push_back(static_cast<std::int64_t>(p.id.size()));
+        p.region.push_back(0);
+    }
+    p.fluidCount = p.size();
+    p.dx = dx;
+    p.h = 1.333 * dx;
+    return p;
+}
+
+// Appends wall particles to a jitteredLattice(n, dx, ...) cube: `layers` rows at the wall
+// spacing dx/2 below its first face along axis 0 and along the last axis (x < 0 and, in 2D,
+// y < 0), normals into the fluid, with random velocities in [-0.5, 0.5) m/s and densities
+// within 2% of water's at their Tait pressure, as virtual walls moving and pressed.
+template <int Dim> void addWallLayers(ParticleSet<Dim>& p, int n, int layers, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const TaitEquation eos{1000.0, 20.0, 7.0, 0.0};
+    const double dp = 0.5 * p.dx;
+    const int m = 2 * n; // wall sites along each axis of a face
+    int faceSites = 1;
+    for (int d = 1; d < Dim; ++d) faceSites *= m;
+    for (const int axis : {0, Dim - 1})
+        for (int layer = 0; layer < layers; ++layer)
+            for (int k = 0; k < faceSites; ++k) {
+                Vector<Dim> x, v, normal = Vector<Dim>::Zero();
+                normal[axis] = 1.0;
+                x[axis] = -(layer + 0.5) * dp;
+                for (int d = 0, rest = k; d < Dim; ++d) {
+                    v[d] = unit(rng) - 0.5;
+                    if (d == axis) continue;
+                    x[d] = (rest % m + 0.5) * dp;
+                    rest /= m;
+                }
+                p.position.push_back(x);
+                p.velocity.push_back(v);
+                p.normal.push_back(normal);
+                p.mass.push_back(1000.0 * std::pow(dp, Dim));
+                p.density.push_back(1000.0 * (0.98 + 0.04 * unit(rng)));
+                p.pressure.push_back(eos.pressure(p.density.back()));
+                p.id.push_back(static_cast<std::int64_t>(p.id.size()));
+                p.region.push_back(1);
+            }
 }
 
 } // namespace marea::particleSets

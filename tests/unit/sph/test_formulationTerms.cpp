@@ -1,9 +1,9 @@
 // Known answers for the optional terms of the formulation: XSPH, heat conduction, density
 // diffusion, periodic lattices, and the time integrators.
+#include "PairLoopTesting.hpp"
 #include "ParticleSets.hpp"
 #include "neighbours/CellList.hpp"
 #include "sph/EquationOfState.hpp"
-#include "sph/FluidRates.hpp"
 #include "sph/KernelRegistry.hpp"
 #include "sph/MlsFilter.hpp"
 #include "sph/ShepardFilter.hpp"
@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -35,10 +36,19 @@ PairModel<2> plainModel(double h)
 template <class Visc = MorrisArtificialViscosity>
 RateFields<2> ratesOf(const ParticleSet<2>& p, const CellList<2>& cells, const PairModel<2>& model)
 {
-    RateFields<2> rates;
-    rates.resize(p.size());
-    computeRates<2, CubicSpline<2>, Visc>(p, cells, CubicSpline<2>(p.h), model, WallFields<2>{}, rates);
-    return rates;
+    return pairLoopTesting::ratesOf<Visc>(p, cells, CubicSpline<2>(p.h), model);
+}
+
+// sum_j f(j, r_ij) over the lattice neighbours j != i within the kernel's support, by brute
+// force: the known answers below, independent of the cell list and the pair loop.
+template <class F> double neighbourSum(const ParticleSet<2>& p, std::size_t i, double radius, F&& f)
+{
+    double sum = 0.0;
+    for (std::size_t j = 0; j < p.size(); ++j) {
+        const Vector<2> rij = p.position[i] - p.position[j];
+        if (j != i && rij.squaredNorm() < radius * radius) sum += f(j, rij);
+    }
+    return sum;
 }
 
 } // namespace
@@ -52,6 +62,23 @@ TEST(Xsph, LeavesUniformVelocityUnchanged)
     model.xsphEpsilon = 0.5;
     const auto rates = ratesOf(p, cells, model);
     for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(rates.xsph[i], Vector<2>::Zero());
+
+    // XSPH is on: one particle 1 m/s faster along x than the rest gets
+    //   dv_c = -epsilon sum_j V_j W_cj (v_c - v_j) = -epsilon (sum_j V_j W_cj) (1, 0),
+    // and each neighbour epsilon V_c W_jc (1, 0).
+    const std::size_t centre = 6 * 12 + 6, neighbour = centre + 1;
+    p.velocity[centre] += Vector<2>(1.0, 0.0);
+    const auto faster = ratesOf(p, cells, model);
+    const CubicSpline<2> kernel(p.h);
+    const double weights = neighbourSum(p, centre, kernel.radius(), [&](std::size_t j, const Vector<2>& r) {
+        return p.mass[j] / p.density[j] * kernel.value(r.norm());
+    });
+    ASSERT_GT(weights, 0.5); // about 1 - V W(0): the kernel's lattice sum without the particle itself
+    EXPECT_NEAR(faster.xsph[centre][0], -0.5 * weights, 1e-12);
+    EXPECT_NEAR(faster.xsph[centre][1], 0.0, 1e-15);
+    const double pull = 0.5 * p.mass[centre] / p.density[centre] * kernel.value(0.01);
+    EXPECT_NEAR(faster.xsph[neighbour][0], pull, 1e-12);
+    EXPECT_GT(pull, 0.01);
 }
 
 TEST(Xsph, SmoothsVelocityTowardNeighbours)
@@ -93,7 +120,7 @@ TEST(HeatConduction, ConservesEnergyAndFlowsFromHotToCold)
     EXPECT_LT(std::fabs(total), 1e-14 * scale);
 }
 
-TEST(HeatConduction, MatchesFourierFluxAcrossAnInterface)
+TEST(HeatConduction, LinearTemperatureHasNoInteriorRate)
 {
     // A linear temperature T = 20 + 100 x has no Laplacian: interior rates vanish.
     auto p = lattice(20, 20, 0.01, Vector<2>::Zero());
@@ -108,6 +135,64 @@ TEST(HeatConduction, MatchesFourierFluxAcrossAnInterface)
     EXPECT_NEAR(rates.temperatureRate[10 * 20 + 10], 0.0, 1e-9);
 }
 
+// A temperature step across x = L: the heat the cold side gains is what the hot side loses,
+// and it crosses at the rate the kernel gives for Fourier's law. With uniform T on each side
+// only the pairs across the step exchange heat, each m_i Cv dT_i/dt = (2k) m_i m_j/(rho_i rho_j)
+// (T_i - T_j) r . grad W/(r^2 + eta^2); integrating over the pairs straddling a plane, per unit
+// of its length, the flux is
+//   q = 4 k dT int_0^R (-W'(r)) r^3/(r^2 + eta^2) dr  (= 4 k dT int_0^R W dr for eta = 0),
+// i.e. k dT/dx with dT/dx = dT/(0.73 h) for the cubic spline. The lattice sum at h = 1.333 dx
+// gives it to 0.5% (the lattice sums' discretisation error, as for the gradient in
+// test_kernels); at h = 2 dx to 0.1%.
+namespace {
+double stepFlux(double hOverDx, double& continuum)
+{
+    const double dx = 0.01, k = 0.58, Cv = 4181.3, hot = 60.0, cold = 20.0;
+    const int nx = 40, ny = 24; // periodic along y: a straight interface of length ny dx
+    auto p = lattice(nx, ny, dx, Vector<2>::Zero());
+    p.h = hOverDx * dx;
+    p.temperature.resize(p.size());
+    const double interface = 0.5 * nx * dx;
+    for (std::size_t i = 0; i < p.size(); ++i) p.temperature[i] = p.position[i][0] < interface ? hot : cold;
+    const CubicSpline<2> kernel(p.h);
+    CellList<2> cells(Vector<2>(0, 0), Vector<2>(nx * dx, ny * dx), kernel.radius(), {false, true});
+    EXPECT_FALSE(cells.build(p.position));
+    auto model = plainModel(p.h);
+    model.conduction = true;
+    model.conductionScale = 2.0 * k / Cv;
+    const auto rates = ratesOf<NoViscosity>(p, cells, model);
+    double gained = 0.0, lost = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double power = p.mass[i] * Cv * rates.temperatureRate[i];
+        (p.position[i][0] < interface ? lost : gained) += power;
+    }
+    EXPECT_GT(gained, 0.0);
+    EXPECT_NEAR(gained, -lost, 1e-13 * gained) << "what the cold side gains, the hot side loses";
+
+    const int panels = 20000;
+    const double R = kernel.radius(), step = R / panels, eta2 = 0.01 * p.h * p.h;
+    auto f = [&](double r) { return -kernel.derivative(r) * r * r * r / (r * r + eta2); };
+    double integral = f(0.0) + f(R);
+    for (int i = 1; i < panels; ++i) integral += (i % 2 ? 4.0 : 2.0) * f(i * step);
+    integral *= step / 3.0;
+    continuum = 4.0 * k * (hot - cold) * integral;
+    return gained / (ny * dx);
+}
+} // namespace
+
+TEST(HeatConduction, StepFluxMatchesFourierAcrossAnInterface)
+{
+    double continuum = 0.0;
+    const double seed = stepFlux(1.333, continuum);
+    std::printf("h = 1.333 dx: flux %.6g W/m, continuum %.6g W/m (%.3f%%)\n", seed, continuum,
+                100.0 * (seed / continuum - 1.0));
+    EXPECT_NEAR(seed, continuum, 0.005 * continuum);
+    const double wide = stepFlux(2.0, continuum);
+    std::printf("h = 2 dx: flux %.6g W/m, continuum %.6g W/m (%.3f%%)\n", wide, continuum,
+                100.0 * (wide / continuum - 1.0));
+    EXPECT_NEAR(wide, continuum, 0.001 * continuum);
+}
+
 TEST(DensityDiffusion, UniformDensityGivesNothing)
 {
     auto p = lattice(12, 12, 0.01, Vector<2>::Zero());
@@ -119,6 +204,31 @@ TEST(DensityDiffusion, UniformDensityGivesNothing)
         model.diffusionScale = 0.1 * p.h * 10.0;
         const auto rates = ratesOf(p, cells, model);
         for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(rates.densityRate[i], 0.0);
+    }
+
+    // Diffusion is on: a particle 10 kg/m^3 denser than the rest (no gravity, so Fourtakas's
+    // hydrostatic part is zero and both forms agree) loses density at
+    //   D_c = delta h c0 sum_j -2 (rho_j - rho_c) r_cj . grad W / (r^2 + eta^2) V_j < 0,
+    // its neighbours gain; the fluid is at rest, so continuity adds nothing.
+    const std::size_t centre = 6 * 12 + 6;
+    p.density[centre] = 1010.0;
+    const CubicSpline<2> kernel(p.h);
+    const double eta2 = 0.01 * p.h * p.h;
+    const double expected =
+        0.1 * p.h * 10.0 * neighbourSum(p, centre, kernel.radius(), [&](std::size_t j, const Vector<2>& r) {
+            const double r2 = r.squaredNorm();
+            return -2.0 * (p.density[j] - p.density[centre]) * std::sqrt(r2) * kernel.derivative(std::sqrt(r2)) /
+                   (r2 + eta2) * p.mass[j] / p.density[j];
+        });
+    ASSERT_LT(expected, -1.0); // kg/m^3/s: 10 kg/m^3 spread over about h/c0
+    for (const auto type : {DensityDiffusion::molteniColagrossi, DensityDiffusion::fourtakas}) {
+        auto model = plainModel(p.h);
+        model.diffusion = type;
+        model.diffusionScale = 0.1 * p.h * 10.0;
+        const auto rates = ratesOf(p, cells, model);
+        EXPECT_NEAR(rates.densityRate[centre], expected, 1e-12 * std::fabs(expected));
+        EXPECT_GT(rates.densityRate[centre + 1], 0.0);
+        EXPECT_GT(rates.densityRate[centre + 12], 0.0);
     }
 }
 
@@ -164,7 +274,7 @@ TEST(Periodic, LatticeWithUniformVelocityKeepsIt)
     auto evaluate = [&](RateFields<2>& r) {
         for (auto& x : p.position) cells.wrap(x);
         ASSERT_FALSE(cells.build(p.position));
-        computeRates<2, CubicSpline<2>, MorrisArtificialViscosity>(p, cells, kernel, model, WallFields<2>{}, r);
+        pairLoopTesting::ratesInto<MorrisArtificialViscosity>(p, cells, kernel, model, WallFields<2>{}, r);
     };
     evaluate(rates);
     PredictorCorrector<2> integrator;
