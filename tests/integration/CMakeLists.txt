@@ -6,8 +6,9 @@ if(NOT MAREA_TEST_PYTHON)
   find_program(MAREA_TEST_PYTHON NAMES python3 REQUIRED)
 endif()
 
+# Arguments after the labels are passed to the script.
 function(marea_add_case_test name script labels)
-  add_test(NAME ${name} COMMAND ${MAREA_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+  add_test(NAME ${name} COMMAND ${MAREA_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   # One OpenMP thread each: ctest runs tests side by side on the machine's cores.
   set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 1500
@@ -33,3 +34,5 @@ marea_add_case_test(heatConductionWalls test_heatConductionWalls.py validation)
 marea_add_case_test(reordering test_reordering.py integration)
 marea_add_case_test(shearDrivenCavity test_shearDrivenCavity.py validation)
 marea_add_case_test(shearDrivenCavityRe100 test_shearDrivenCavityRe100.py validation)
+marea_add_case_test(determinismThreads test_determinism.py integration threads)
+marea_add_case_test(determinismReordering test_determinism.py integration reordering)

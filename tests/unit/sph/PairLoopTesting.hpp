@@ -27,8 +27,8 @@ RateFields<Dim> ratesOf(const ParticleSet<Dim>& p, const CellList<Dim>& cells, c
 
 // The same into existing fields (for integrators that evaluate the rates in place).
 template <class Visc, int Dim, class Kernel>
-void ratesInto(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel,
-               const PairModel<Dim>& model, const WallFields<Dim>& walls, RateFields<Dim>& rates)
+void ratesInto(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel, const PairModel<Dim>& model,
+               const WallFields<Dim>& walls, RateFields<Dim>& rates)
 {
     computeRates<Dim, Kernel, Visc>(p, cells, kernel, model, walls, rates);
 }

@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <numbers>
 #include <random>
 
@@ -135,62 +136,78 @@ TEST(HeatConduction, LinearTemperatureHasNoInteriorRate)
     EXPECT_NEAR(rates.temperatureRate[10 * 20 + 10], 0.0, 1e-9);
 }
 
-// A temperature step across x = L: the heat the cold side gains is what the hot side loses,
-// and it crosses at the rate the kernel gives for Fourier's law. With uniform T on each side
-// only the pairs across the step exchange heat, each m_i Cv dT_i/dt = (2k) m_i m_j/(rho_i rho_j)
-// (T_i - T_j) r . grad W/(r^2 + eta^2); integrating over the pairs straddling a plane, per unit
-// of its length, the flux is
-//   q = 4 k dT int_0^R (-W'(r)) r^3/(r^2 + eta^2) dr  (= 4 k dT int_0^R W dr for eta = 0),
-// i.e. k dT/dx with dT/dx = dT/(0.73 h) for the cubic spline. The lattice sum at h = 1.333 dx
-// gives it to 0.5% (the lattice sums' discretisation error, as for the gradient in
-// test_kernels); at h = 2 dx to 0.1%.
+// Heat across a plane x = L in a slab periodic along y: with each pair's exchange
+// m_i Cv dT_i/dt = 2k V_i V_j (T_i - T_j) r . grad W/(r^2 + eta^2) antisymmetric, what one
+// side gains in all is what crosses the plane (its inner pairs cancel). Returns that per
+// unit length of the plane, and checks the two sides' totals balance to round-off.
 namespace {
-double stepFlux(double hOverDx, double& continuum)
+constexpr double conductivity = 0.58, heatCapacity = 4181.3; // water: W/(m K), J/(kg K)
+
+double heatAcrossMidplane(double hOverDx, const std::function<double(double)>& temperature, double& gainedByRight)
 {
-    const double dx = 0.01, k = 0.58, Cv = 4181.3, hot = 60.0, cold = 20.0;
-    const int nx = 40, ny = 24; // periodic along y: a straight interface of length ny dx
+    const double dx = 0.01;
+    const int nx = 40, ny = 24; // the plane ny dx long; periodic along it
     auto p = lattice(nx, ny, dx, Vector<2>::Zero());
     p.h = hOverDx * dx;
     p.temperature.resize(p.size());
-    const double interface = 0.5 * nx * dx;
-    for (std::size_t i = 0; i < p.size(); ++i) p.temperature[i] = p.position[i][0] < interface ? hot : cold;
+    for (std::size_t i = 0; i < p.size(); ++i) p.temperature[i] = temperature(p.position[i][0]);
     const CubicSpline<2> kernel(p.h);
     CellList<2> cells(Vector<2>(0, 0), Vector<2>(nx * dx, ny * dx), kernel.radius(), {false, true});
     EXPECT_FALSE(cells.build(p.position));
     auto model = plainModel(p.h);
     model.conduction = true;
-    model.conductionScale = 2.0 * k / Cv;
+    model.conductionScale = 2.0 * conductivity / heatCapacity;
     const auto rates = ratesOf<NoViscosity>(p, cells, model);
-    double gained = 0.0, lost = 0.0;
+    double left = 0.0, right = 0.0, scale = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
-        const double power = p.mass[i] * Cv * rates.temperatureRate[i];
-        (p.position[i][0] < interface ? lost : gained) += power;
+        const double power = p.mass[i] * heatCapacity * rates.temperatureRate[i];
+        (p.position[i][0] < 0.5 * nx * dx ? left : right) += power;
+        scale += std::fabs(power);
     }
-    EXPECT_GT(gained, 0.0);
-    EXPECT_NEAR(gained, -lost, 1e-13 * gained) << "what the cold side gains, the hot side loses";
-
-    const int panels = 20000;
-    const double R = kernel.radius(), step = R / panels, eta2 = 0.01 * p.h * p.h;
-    auto f = [&](double r) { return -kernel.derivative(r) * r * r * r / (r * r + eta2); };
-    double integral = f(0.0) + f(R);
-    for (int i = 1; i < panels; ++i) integral += (i % 2 ? 4.0 : 2.0) * f(i * step);
-    integral *= step / 3.0;
-    continuum = 4.0 * k * (hot - cold) * integral;
-    return gained / (ny * dx);
+    EXPECT_NEAR(left, -right, 1e-13 * scale) << "what one side gains, the other loses";
+    gainedByRight = right / (ny * dx);
+    return left / (ny * dx);
 }
 } // namespace
 
-TEST(HeatConduction, StepFluxMatchesFourierAcrossAnInterface)
+TEST(HeatConduction, StepHeatGainedByColdSideIsLostByHotSide)
 {
-    double continuum = 0.0;
-    const double seed = stepFlux(1.333, continuum);
-    std::printf("h = 1.333 dx: flux %.6g W/m, continuum %.6g W/m (%.3f%%)\n", seed, continuum,
-                100.0 * (seed / continuum - 1.0));
-    EXPECT_NEAR(seed, continuum, 0.005 * continuum);
-    const double wide = stepFlux(2.0, continuum);
-    std::printf("h = 2 dx: flux %.6g W/m, continuum %.6g W/m (%.3f%%)\n", wide, continuum,
-                100.0 * (wide / continuum - 1.0));
-    EXPECT_NEAR(wide, continuum, 0.001 * continuum);
+    double gainedByRight = 0.0;
+    const double gainedByLeft = heatAcrossMidplane(
+        1.333, [](double x) { return x < 0.2 ? 60.0 : 20.0; }, gainedByRight);
+    EXPECT_GT(gainedByRight, 100.0) << "W/m: the cold side warms";
+    EXPECT_NEAR(gainedByLeft, -gainedByRight, 1e-13 * gainedByRight);
+}
+
+// A linear profile T = 20 + G x: across the plane the pairs carry Fourier's q = -k G. Summing
+// the pair exchange over the pairs straddling the plane, in the continuum,
+//   q = -pi k G int_0^R (-W'(r)) r^4/(r^2 + eta^2) dr,
+// which is -k G exactly for eta = 0 (by parts, 2 pi int W r dr = 1); the eta^2 = 0.01 h^2 of
+// the conduction term lowers it by 1.35% for the cubic spline, at any h. The lattice sum is
+// 1.8% above that at h = 1.333 dx and 0.02% at h = 2 dx (its discretisation error, as for the
+// gradient in test_kernels): checked to 2.5% and 0.05%, so that it does not grow unnoticed.
+TEST(HeatConduction, LinearProfileCarriesFouriersFlux)
+{
+    const double G = 1000.0; // K/m
+    for (const double hOverDx : {1.333, 2.0}) {
+        SCOPED_TRACE("h = " + std::to_string(hOverDx) + " dx");
+        double gainedByRight = 0.0;
+        const double gainedByLeft = heatAcrossMidplane(
+            hOverDx, [&](double x) { return 20.0 + G * x; }, gainedByRight);
+        const CubicSpline<2> kernel(hOverDx * 0.01);
+        const double R = kernel.radius(), eta2 = 0.01 * kernel.h() * kernel.h();
+        const int panels = 20000;
+        const double step = R / panels;
+        auto f = [&](double r) { return -kernel.derivative(r) * std::pow(r, 4) / (r * r + eta2); };
+        double integral = f(0.0) + f(std::nextafter(R, 0.0));
+        for (int i = 1; i < panels; ++i) integral += (i % 2 ? 4.0 : 2.0) * f(i * step);
+        integral *= step / 3.0;
+        const double fourier = conductivity * G, continuum = std::numbers::pi * integral * fourier;
+        std::printf("h = %.3f dx: flux %.6g W/m, continuum %.6g W/m (%+.3f%%), k G = %.6g W/m\n", hOverDx, gainedByLeft,
+                    continuum, 100.0 * (gainedByLeft / continuum - 1.0), fourier);
+        EXPECT_NEAR(continuum / fourier, 1.0 - 0.0135, 5e-4) << "eta^2 lowers it by 1.35%";
+        EXPECT_NEAR(gainedByLeft, continuum, (hOverDx < 1.5 ? 0.025 : 5e-4) * continuum);
+    }
 }
 
 TEST(DensityDiffusion, UniformDensityGivesNothing)

@@ -165,7 +165,8 @@ template <int Dim, class Kernel> double gradientMoment(const Kernel& k)
         const double shell = Dim == 2 ? 2.0 * std::numbers::pi * r : 4.0 * std::numbers::pi * r * r;
         return shell * r * k.derivative(r);
     };
-    double sum = f(0.0) + f(R);
+    // The last point from inside: the truncated Gaussian's dW/dr drops to 0 at R itself.
+    double sum = f(0.0) + f(std::nextafter(R, 0.0));
     for (int i = 1; i < panels; ++i) sum += (i % 2 ? 4.0 : 2.0) * f(i * step);
     return sum * step / 3.0;
 }

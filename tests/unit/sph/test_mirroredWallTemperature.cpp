@@ -2,6 +2,7 @@
 // next to a wall, a fluid with a linear temperature profile interpolates to the wall's own
 // temperature on the wall surface, a fluid at the wall temperature leaves the wall at it,
 // and the conduction sum sees the mirrored value, not the prescribed one.
+#include "PairLoopTesting.hpp"
 #include "neighbours/CellList.hpp"
 #include "sph/FluidRates.hpp"
 #include "sph/KernelRegistry.hpp"
@@ -143,9 +144,9 @@ TEST(MirroredWallTemperature, ConductionSeesTheWallModelsTemperature)
     rates.resize(p.size());
     const CubicSpline<2> kernel(p.h);
     walls.conductionTemperature.assign(p.wallCount(), 20.0);
-    computeRates<2, CubicSpline<2>, NoViscosity>(p, cells, kernel, model, walls, rates);
+    pairLoopTesting::ratesInto<NoViscosity>(p, cells, kernel, model, walls, rates);
     for (std::size_t i = 0; i < p.fluidCount; ++i) EXPECT_EQ(rates.temperatureRate[i], 0.0);
     walls.conductionTemperature.assign(p.wallCount(), Tw);
-    computeRates<2, CubicSpline<2>, NoViscosity>(p, cells, kernel, model, walls, rates);
+    pairLoopTesting::ratesInto<NoViscosity>(p, cells, kernel, model, walls, rates);
     EXPECT_GT(rates.temperatureRate[0], 0.0); // column 0, the row next to the wall
 }

@@ -84,8 +84,7 @@ template <int Dim> ParticleSet<Dim> swapRoles(const ParticleSet<Dim>& p, double 
 // reduced mass makes it one force between the two, and the walls feel its opposite. Returns
 // the total reaction on the walls and adds the magnitudes to scale.
 template <int Dim>
-Vector<Dim> repulsiveReaction(const ParticleSet<Dim>& p, const RepulsiveWallForce& force, double radius,
-                              double& scale)
+Vector<Dim> repulsiveReaction(const ParticleSet<Dim>& p, const RepulsiveWallForce& force, double radius, double& scale)
 {
     Vector<Dim> total = Vector<Dim>::Zero();
     for (std::size_t i = 0; i < p.fluidCount; ++i)
@@ -178,8 +177,8 @@ TEST(PairConservation, WallForceWithRepulsionBalancedByReaction3D)
 
 // Pressure and artificial viscosity act along r_ij, so each pair's moments x_i × F and
 // x_j × (-F) cancel: sum_i m_i x_i × a_i = 0, also with the walls (their reaction included).
-// Morris's term acts along v_ij and does not: the same sum is far from zero with it, which
-// shows the check can fail.
+// Morris's term acts along v_ij and does not: with it the same sum is more than 1000 times the
+// round-off bound (1e-7 to 1e-6 of the scale here), which shows the check can fail.
 namespace {
 
 template <int Dim, class Visc> Balance angularMomentum(const std::string& kernelName, unsigned seed)
@@ -221,7 +220,7 @@ template <int Dim> void checkAngularMomentum()
                 const Balance b = angularMomentum<Dim, Visc>(kernel, seed);
                 ASSERT_GT(b.scale, 0.0);
                 if constexpr (hasLaminarTerm<Visc>())
-                    EXPECT_GT(b.residual, 1e-6 * b.scale) << "Morris's term is not central";
+                    EXPECT_GT(b.residual, 1e3 * roundOff * b.scale) << "Morris's term is not central";
                 else
                     EXPECT_LT(b.residual, roundOff * b.scale);
             }
@@ -292,7 +291,7 @@ TEST(PairConservation, PressureWorkBalancesInternalEnergy)
                         internalOwn += factor * rates.densityRate[i];
                         scale += std::fabs(work) + std::fabs(factor * matching.densityRate[i]);
                     }
-                    ASSERT_GT(std::fabs(kinetic), 1e-3 * scale) << "the pressure does work";
+                    ASSERT_GT(std::fabs(kinetic), 1e3 * roundOff * scale) << "the pressure does work";
                     EXPECT_LT(std::fabs(kinetic + internal), roundOff * scale);
                     std::printf("%s seed %u: d(K + U)/dt = %.3g of the scale with the matching continuity, "
                                 "%.3g with the loop's own\n",

@@ -1,6 +1,7 @@
 // Pair terms of the momentum equation are antisymmetric: on a closed set of fluid
 // particles the total momentum change (gravity aside) is zero to round-off, for every
 // kernel and viscosity.
+#include "PairLoopTesting.hpp"
 #include "ParticleSets.hpp"
 #include "neighbours/CellList.hpp"
 #include "sph/EquationOfState.hpp"
@@ -31,10 +32,7 @@ template <int Dim, class Visc> void checkMomentum(const std::string& kernelName)
             model.viscosity = {1.0e-3, 0.1, 0.2, 20.0, p.h, 0.01 * p.h * p.h};
             model.xsphEpsilon = 0.5;
             model.gravity = Vector<Dim>::Zero();
-            RateFields<Dim> rates;
-            rates.resize(p.size());
-            const WallFields<Dim> noWalls;
-            computeRates<Dim, std::decay_t<decltype(kernel)>, Visc>(p, cells, kernel, model, noWalls, rates);
+            const auto rates = pairLoopTesting::ratesOf<Visc>(p, cells, kernel, model);
             Vector<Dim> total = Vector<Dim>::Zero();
             double scale = 0.0;
             for (std::size_t i = 0; i < p.size(); ++i) {
@@ -75,9 +73,7 @@ TEST(PairForces, UniformStateAtRestHasNoInteriorForce)
     CellList<2> cells(Vector<2>(0, 0), Vector<2>(0.2, 0.2), kernel.radius());
     ASSERT_FALSE(cells.build(p.position));
     PairModel<2> model;
-    RateFields<2> rates;
-    rates.resize(p.size());
-    computeRates<2, CubicSpline<2>, NoViscosity>(p, cells, kernel, model, WallFields<2>{}, rates);
+    const auto rates = pairLoopTesting::ratesOf<NoViscosity>(p, cells, kernel, model);
     const std::size_t centre = 10 * 20 + 10;
     EXPECT_LT(rates.acceleration[centre].norm(), 1e-10);
     EXPECT_NEAR(rates.densityRate[centre], 0.0, 1e-12);

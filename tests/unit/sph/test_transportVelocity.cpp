@@ -2,6 +2,7 @@
 // acceleration a_b vanishes on an even lattice, sends a displaced particle back to its site
 // and relaxes a disordered lattice; its pair terms (a_b and the momentum term of
 // A = rho v (v~ - v)^T) conserve momentum on a random cloud.
+#include "PairLoopTesting.hpp"
 #include "ParticleSets.hpp"
 #include "neighbours/CellList.hpp"
 #include "sph/FluidRates.hpp"
@@ -46,10 +47,7 @@ RateFields<Dim> ratesOf(ParticleSet<Dim>& p, CellList<Dim>& cells, const Kernel&
     for (std::size_t i = 0; i < p.size(); ++i) cells.wrap(p.position[i]);
     EXPECT_FALSE(cells.build(p.position));
     if (summation) sumDensity(p, cells, kernel, false);
-    RateFields<Dim> rates;
-    rates.resize(p.size());
-    computeRates<Dim, Kernel, Visc>(p, cells, kernel, model, WallFields<Dim>{}, rates);
-    return rates;
+    return pairLoopTesting::ratesOf<Visc>(p, cells, kernel, model);
 }
 
 // One pair's background-pressure term at distance dx on the lattice: the scale round-off is
