@@ -1,19 +1,23 @@
-"""Determinism: 50 steps of a small dam break (tutorials/damBreak at twice its dx) and of the
+"""Determinism: 200 steps of a small dam break (tutorials/damBreak at twice its dx) and of the
 Re = 100 cavity with the transport velocity (20 x 20 particles) leave the same state.h5, bit
 for bit, matched by particle id:
   threads     on 1 and on 2 OpenMP threads (each particle gathers its own sums, in the same
               order whatever the thread count);
   reordering  with the particles reordered by cell every step (reorderEvery 1) and never
               (reorderEvery 0): the sums must not depend on where a particle sits in the arrays.
-The step is fixed (adjustTimeStep no), so both runs take the same 50 steps of the same size
-and any difference comes from the sums alone. Usage: test_determinism.py threads|reordering"""
+The step is fixed (adjustTimeStep no), so both runs take the same steps of the same size and
+any difference comes from the sums alone. 200 steps, not fewer: reordering keeps the order of
+the particles within a cell, so it changes no sum until particles have moved into other
+cells; after 50 steps both copies were still bit for bit the same with and without it, after
+100 the cavity and after 200 both differ (in the last bits, while the neighbour order within
+a cell follows the array index). Usage: test_determinism.py threads|reordering"""
 import os
 import sys
 
 import numpy as np
 from mareaCase import check, edit, prepare, read_state, resize_cavity, run, time_directories
 
-STEPS = 50
+STEPS = 200
 
 
 def small_dam_break(case):
@@ -28,8 +32,8 @@ CASES = [("tutorials/damBreak", "determinismDamBreak", 5e-4, small_dam_break),
          ("tutorials/shearDrivenCavityRe100", "determinismCavity", 1e-5, small_cavity)]
 
 
-def fifty_steps(tutorial, name, dt, resize, threads, reorder_every):
-    """The state after 50 steps of dt, every array sorted by particle id."""
+def run_steps(tutorial, name, dt, resize, threads, reorder_every):
+    """The state after STEPS steps of dt, every array sorted by particle id."""
     case = prepare(tutorial, name)
     resize(case)
     run("genParticles", case)
@@ -76,12 +80,12 @@ def main(which):
     for tutorial, name, dt, resize in CASES:
         try:
             if which == "threads":
-                a = fifty_steps(tutorial, f"{name}Threads1", dt, resize, 1, 20)
-                b = fifty_steps(tutorial, f"{name}Threads2", dt, resize, 2, 20)
+                a = run_steps(tutorial, f"{name}Threads1", dt, resize, 1, 20)
+                b = run_steps(tutorial, f"{name}Threads2", dt, resize, 2, 20)
                 compare(name, a, b, "on 1 and 2 threads")
             else:
-                a = fifty_steps(tutorial, f"{name}Reorder0", dt, resize, 1, 0)
-                b = fifty_steps(tutorial, f"{name}Reorder1", dt, resize, 1, 1)
+                a = run_steps(tutorial, f"{name}Reorder0", dt, resize, 1, 0)
+                b = run_steps(tutorial, f"{name}Reorder1", dt, resize, 1, 1)
                 compare(name, a, b, "with reordering every step and without")
         except AssertionError as error:  # run the other case too, then fail
             print(f"FAILED: {error}")
