@@ -161,6 +161,7 @@ template <class F> void withThreads(int n, F&& f)
 {
     const int before = omp_get_max_threads();
     omp_set_num_threads(n);
+    EXPECT_EQ(omp_get_max_threads(), n);
     f();
     omp_set_num_threads(before);
 }
