@@ -1,9 +1,9 @@
 // Known answers for the optional terms of the formulation: XSPH, heat conduction, density
 // diffusion, periodic lattices, and the time integrators.
+#include "PairLoopTesting.hpp"
 #include "ParticleSets.hpp"
 #include "neighbours/CellList.hpp"
 #include "sph/EquationOfState.hpp"
-#include "sph/FluidRates.hpp"
 #include "sph/KernelRegistry.hpp"
 #include "sph/MlsFilter.hpp"
 #include "sph/ShepardFilter.hpp"
@@ -14,6 +14,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <numbers>
 #include <random>
 
@@ -35,10 +37,19 @@ PairModel<2> plainModel(double h)
 template <class Visc = MorrisArtificialViscosity>
 RateFields<2> ratesOf(const ParticleSet<2>& p, const CellList<2>& cells, const PairModel<2>& model)
 {
-    RateFields<2> rates;
-    rates.resize(p.size());
-    computeRates<2, CubicSpline<2>, Visc>(p, cells, CubicSpline<2>(p.h), model, WallFields<2>{}, rates);
-    return rates;
+    return pairLoopTesting::ratesOf<Visc>(p, cells, CubicSpline<2>(p.h), model);
+}
+
+// sum_j f(j, r_ij) over the lattice neighbours j != i within the kernel's support, by brute
+// force: the known answers below, independent of the cell list and the pair loop.
+template <class F> double neighbourSum(const ParticleSet<2>& p, std::size_t i, double radius, F&& f)
+{
+    double sum = 0.0;
+    for (std::size_t j = 0; j < p.size(); ++j) {
+        const Vector<2> rij = p.position[i] - p.position[j];
+        if (j != i && rij.squaredNorm() < radius * radius) sum += f(j, rij);
+    }
+    return sum;
 }
 
 } // namespace
@@ -52,6 +63,23 @@ TEST(Xsph, LeavesUniformVelocityUnchanged)
     model.xsphEpsilon = 0.5;
     const auto rates = ratesOf(p, cells, model);
     for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(rates.xsph[i], Vector<2>::Zero());
+
+    // XSPH is on: one particle 1 m/s faster along x than the rest gets
+    //   dv_c = -epsilon sum_j V_j W_cj (v_c - v_j) = -epsilon (sum_j V_j W_cj) (1, 0),
+    // and each neighbour epsilon V_c W_jc (1, 0).
+    const std::size_t centre = 6 * 12 + 6, neighbour = centre + 1;
+    p.velocity[centre] += Vector<2>(1.0, 0.0);
+    const auto faster = ratesOf(p, cells, model);
+    const CubicSpline<2> kernel(p.h);
+    const double weights = neighbourSum(p, centre, kernel.radius(), [&](std::size_t j, const Vector<2>& r) {
+        return p.mass[j] / p.density[j] * kernel.value(r.norm());
+    });
+    ASSERT_GT(weights, 0.5); // about 1 - V W(0): the kernel's lattice sum without the particle itself
+    EXPECT_NEAR(faster.xsph[centre][0], -0.5 * weights, 1e-12);
+    EXPECT_NEAR(faster.xsph[centre][1], 0.0, 1e-15);
+    const double pull = 0.5 * p.mass[centre] / p.density[centre] * kernel.value(0.01);
+    EXPECT_NEAR(faster.xsph[neighbour][0], pull, 1e-12);
+    EXPECT_GT(pull, 0.01);
 }
 
 TEST(Xsph, SmoothsVelocityTowardNeighbours)
@@ -93,7 +121,7 @@ TEST(HeatConduction, ConservesEnergyAndFlowsFromHotToCold)
     EXPECT_LT(std::fabs(total), 1e-14 * scale);
 }
 
-TEST(HeatConduction, MatchesFourierFluxAcrossAnInterface)
+TEST(HeatConduction, LinearTemperatureHasNoInteriorRate)
 {
     // A linear temperature T = 20 + 100 x has no Laplacian: interior rates vanish.
     auto p = lattice(20, 20, 0.01, Vector<2>::Zero());
@@ -108,6 +136,80 @@ TEST(HeatConduction, MatchesFourierFluxAcrossAnInterface)
     EXPECT_NEAR(rates.temperatureRate[10 * 20 + 10], 0.0, 1e-9);
 }
 
+// Heat across a plane x = L in a slab periodic along y: with each pair's exchange
+// m_i Cv dT_i/dt = 2k V_i V_j (T_i - T_j) r . grad W/(r^2 + eta^2) antisymmetric, what one
+// side gains in all is what crosses the plane (its inner pairs cancel). Returns that per
+// unit length of the plane, and checks the two sides' totals balance to round-off.
+namespace {
+constexpr double conductivity = 0.58, heatCapacity = 4181.3; // water: W/(m K), J/(kg K)
+
+double heatAcrossMidplane(double hOverDx, const std::function<double(double)>& temperature, double& gainedByRight)
+{
+    const double dx = 0.01;
+    const int nx = 40, ny = 24; // the plane ny dx long; periodic along it
+    auto p = lattice(nx, ny, dx, Vector<2>::Zero());
+    p.h = hOverDx * dx;
+    p.temperature.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) p.temperature[i] = temperature(p.position[i][0]);
+    const CubicSpline<2> kernel(p.h);
+    CellList<2> cells(Vector<2>(0, 0), Vector<2>(nx * dx, ny * dx), kernel.radius(), {false, true});
+    EXPECT_FALSE(cells.build(p.position));
+    auto model = plainModel(p.h);
+    model.conduction = true;
+    model.conductionScale = 2.0 * conductivity / heatCapacity;
+    const auto rates = ratesOf<NoViscosity>(p, cells, model);
+    double left = 0.0, right = 0.0, scale = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double power = p.mass[i] * heatCapacity * rates.temperatureRate[i];
+        (p.position[i][0] < 0.5 * nx * dx ? left : right) += power;
+        scale += std::fabs(power);
+    }
+    EXPECT_NEAR(left, -right, 1e-13 * scale) << "what one side gains, the other loses";
+    gainedByRight = right / (ny * dx);
+    return left / (ny * dx);
+}
+} // namespace
+
+TEST(HeatConduction, StepHeatGainedByColdSideIsLostByHotSide)
+{
+    double gainedByRight = 0.0;
+    const double gainedByLeft = heatAcrossMidplane(
+        1.333, [](double x) { return x < 0.2 ? 60.0 : 20.0; }, gainedByRight);
+    EXPECT_GT(gainedByRight, 100.0) << "W/m: the cold side warms";
+    EXPECT_NEAR(gainedByLeft, -gainedByRight, 1e-13 * gainedByRight);
+}
+
+// A linear profile T = 20 + G x: across the plane the pairs carry Fourier's q = -k G. Summing
+// the pair exchange over the pairs straddling the plane, in the continuum,
+//   q = -pi k G int_0^R (-W'(r)) r^4/(r^2 + eta^2) dr,
+// which is -k G exactly for eta = 0 (by parts, 2 pi int W r dr = 1); the eta^2 = 0.01 h^2 of
+// the conduction term lowers it by 1.35% for the cubic spline, at any h. The lattice sum is
+// 1.8% above that at h = 1.333 dx and 0.02% at h = 2 dx (its discretisation error, as for the
+// gradient in test_kernels): checked to 2.5% and 0.05%, so that it does not grow unnoticed.
+TEST(HeatConduction, LinearProfileCarriesFouriersFlux)
+{
+    const double G = 1000.0; // K/m
+    for (const double hOverDx : {1.333, 2.0}) {
+        SCOPED_TRACE("h = " + std::to_string(hOverDx) + " dx");
+        double gainedByRight = 0.0;
+        const double gainedByLeft = heatAcrossMidplane(
+            hOverDx, [&](double x) { return 20.0 + G * x; }, gainedByRight);
+        const CubicSpline<2> kernel(hOverDx * 0.01);
+        const double R = kernel.radius(), eta2 = 0.01 * kernel.h() * kernel.h();
+        const int panels = 20000;
+        const double step = R / panels;
+        auto f = [&](double r) { return -kernel.derivative(r) * std::pow(r, 4) / (r * r + eta2); };
+        double integral = f(0.0) + f(std::nextafter(R, 0.0));
+        for (int i = 1; i < panels; ++i) integral += (i % 2 ? 4.0 : 2.0) * f(i * step);
+        integral *= step / 3.0;
+        const double fourier = conductivity * G, continuum = std::numbers::pi * integral * fourier;
+        std::printf("h = %.3f dx: flux %.6g W/m, continuum %.6g W/m (%+.3f%%), k G = %.6g W/m\n", hOverDx, gainedByLeft,
+                    continuum, 100.0 * (gainedByLeft / continuum - 1.0), fourier);
+        EXPECT_NEAR(continuum / fourier, 1.0 - 0.0135, 5e-4) << "eta^2 lowers it by 1.35%";
+        EXPECT_NEAR(gainedByLeft, continuum, (hOverDx < 1.5 ? 0.025 : 5e-4) * continuum);
+    }
+}
+
 TEST(DensityDiffusion, UniformDensityGivesNothing)
 {
     auto p = lattice(12, 12, 0.01, Vector<2>::Zero());
@@ -119,6 +221,31 @@ TEST(DensityDiffusion, UniformDensityGivesNothing)
         model.diffusionScale = 0.1 * p.h * 10.0;
         const auto rates = ratesOf(p, cells, model);
         for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(rates.densityRate[i], 0.0);
+    }
+
+    // Diffusion is on: a particle 10 kg/m^3 denser than the rest (no gravity, so Fourtakas's
+    // hydrostatic part is zero and both forms agree) loses density at
+    //   D_c = delta h c0 sum_j -2 (rho_j - rho_c) r_cj . grad W / (r^2 + eta^2) V_j < 0,
+    // its neighbours gain; the fluid is at rest, so continuity adds nothing.
+    const std::size_t centre = 6 * 12 + 6;
+    p.density[centre] = 1010.0;
+    const CubicSpline<2> kernel(p.h);
+    const double eta2 = 0.01 * p.h * p.h;
+    const double expected =
+        0.1 * p.h * 10.0 * neighbourSum(p, centre, kernel.radius(), [&](std::size_t j, const Vector<2>& r) {
+            const double r2 = r.squaredNorm();
+            return -2.0 * (p.density[j] - p.density[centre]) * std::sqrt(r2) * kernel.derivative(std::sqrt(r2)) /
+                   (r2 + eta2) * p.mass[j] / p.density[j];
+        });
+    ASSERT_LT(expected, -1.0); // kg/m^3/s: 10 kg/m^3 spread over about h/c0
+    for (const auto type : {DensityDiffusion::molteniColagrossi, DensityDiffusion::fourtakas}) {
+        auto model = plainModel(p.h);
+        model.diffusion = type;
+        model.diffusionScale = 0.1 * p.h * 10.0;
+        const auto rates = ratesOf(p, cells, model);
+        EXPECT_NEAR(rates.densityRate[centre], expected, 1e-12 * std::fabs(expected));
+        EXPECT_GT(rates.densityRate[centre + 1], 0.0);
+        EXPECT_GT(rates.densityRate[centre + 12], 0.0);
     }
 }
 
@@ -164,7 +291,7 @@ TEST(Periodic, LatticeWithUniformVelocityKeepsIt)
     auto evaluate = [&](RateFields<2>& r) {
         for (auto& x : p.position) cells.wrap(x);
         ASSERT_FALSE(cells.build(p.position));
-        computeRates<2, CubicSpline<2>, MorrisArtificialViscosity>(p, cells, kernel, model, WallFields<2>{}, r);
+        pairLoopTesting::ratesInto<MorrisArtificialViscosity>(p, cells, kernel, model, WallFields<2>{}, r);
     };
     evaluate(rates);
     PredictorCorrector<2> integrator;
