@@ -78,7 +78,8 @@ public:
     std::vector<std::string> getStringList(const std::string& key) const;
     // A vector written "(0 -9.81)" as OpenFOAM users write it, or as a YAML list [0, -9.81].
     std::vector<double> getNumbers(const std::string& key) const;
-    template <int Dim> Vector<Dim> getVector(const std::string& key) const;
+    template <int Dim>
+    Vector<Dim> getVector(const std::string& key) const;
 
     [[noreturn]] void fail(const std::string& key, const std::string& problem, const std::string& hint = {}) const;
 
@@ -101,7 +102,8 @@ std::optional<std::vector<double>> parseNumberList(const std::string& text);
 // The candidate closest to word by edit distance, for "did you mean" hints.
 std::string nearestWord(const std::string& word, const std::vector<std::string>& candidates);
 
-template <int Dim> Vector<Dim> Dictionary::getVector(const std::string& key) const
+template <int Dim>
+Vector<Dim> Dictionary::getVector(const std::string& key) const
 {
     const std::vector<double> numbers = getNumbers(key);
     if (static_cast<int>(numbers.size()) != Dim) {

@@ -5,6 +5,7 @@
 
 namespace marea {
 
-template <int Dim> using Vector = Eigen::Matrix<double, Dim, 1>;
+template <int Dim>
+using Vector = Eigen::Matrix<double, Dim, 1>;
 
 } // namespace marea

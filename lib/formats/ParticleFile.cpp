@@ -214,7 +214,8 @@ public:
         return static_cast<hsize_t>(n);
     }
 
-    template <typename T> std::vector<T> attribute(const char* name, hid_t memoryType) const
+    template <typename T>
+    std::vector<T> attribute(const char* name, hid_t memoryType) const
     {
         std::vector<T> values(attributeCount(name));
         Handle attr(H5Aopen(file_.get(), name, H5P_DEFAULT), H5Aclose);
@@ -223,7 +224,8 @@ public:
         return values;
     }
 
-    template <typename T> T scalar(const char* name, hid_t memoryType) const
+    template <typename T>
+    T scalar(const char* name, hid_t memoryType) const
     {
         const std::vector<T> values = attribute<T>(name, memoryType);
         if (values.size() != 1) damaged(name, "expected a single value");

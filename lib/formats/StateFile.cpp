@@ -101,7 +101,8 @@ public:
         if (!file_.valid()) fail("create the file");
     }
 
-    template <typename T> void attribute(const char* key, hid_t fileType, hid_t memoryType, const T& value)
+    template <typename T>
+    void attribute(const char* key, hid_t fileType, hid_t memoryType, const T& value)
     {
         Handle space(H5Screate(H5S_SCALAR), H5Sclose);
         Handle attr(H5Acreate2(file_.get(), key, fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
@@ -233,7 +234,8 @@ public:
         return value;
     }
 
-    template <typename T> T numberAttribute(const char* key, hid_t memoryType, H5T_class_t expectedClass) const
+    template <typename T>
+    T numberAttribute(const char* key, hid_t memoryType, H5T_class_t expectedClass) const
     {
         Handle attr = openAttribute(key);
         Handle type(H5Aget_type(attr.get()), H5Tclose);

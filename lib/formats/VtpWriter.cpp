@@ -150,7 +150,8 @@ vtkNew<vtkDoubleArray> makeDoubleArray(std::span<const double> values, std::size
 }
 
 // An integer field, read in place like the doubles above.
-template <typename IntArray, typename Int> vtkSmartPointer<vtkDataArray> makeIntegerArray(std::span<const Int> values)
+template <typename IntArray, typename Int>
+vtkSmartPointer<vtkDataArray> makeIntegerArray(std::span<const Int> values)
 {
     using Value = typename IntArray::ValueType; // long long where std::int64_t is long
     static_assert(sizeof(Value) == sizeof(Int) && std::is_signed_v<Value> == std::is_signed_v<Int>);
@@ -163,7 +164,8 @@ template <typename IntArray, typename Int> vtkSmartPointer<vtkDataArray> makeInt
 }
 
 // One VTK_VERTEX per point. 32-bit offsets where they fit: half the bytes to compress.
-template <typename IntArray> vtkNew<vtkCellArray> makeVertices(std::size_t n)
+template <typename IntArray>
+vtkNew<vtkCellArray> makeVertices(std::size_t n)
 {
     using Int = typename IntArray::ValueType;
     vtkNew<IntArray> offsets;

@@ -48,7 +48,9 @@ template <int Dim>
 Formulation<Dim> makeFormulation(const CaseSetup& setup, double dx, double h)
 {
     Formulation<Dim> f{readSchemeModels(setup.schemes.dict, modelContextOf(setup, Dim, dx, h)),
-                       makeKernel<Dim>("cubicSpline", h), makeEquationOfState(setup.physics), {}};
+                       makeKernel<Dim>("cubicSpline", h),
+                       makeEquationOfState(setup.physics),
+                       {}};
     f.kernel = makeKernel<Dim>(f.models.kernel, h);
     PairTerms<Dim>& t = f.terms;
     t.eta2 = 0.01 * h * h;

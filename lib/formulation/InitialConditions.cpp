@@ -19,7 +19,8 @@ std::string regionList(const std::vector<Region>& regions)
 }
 
 // The value source of every particle: the region's own entry, else internalField for fluid.
-template <int Dim> std::vector<const FieldValue*> valuePerParticle(const ParticleSet<Dim>& p, const FieldSpec& spec)
+template <int Dim>
+std::vector<const FieldValue*> valuePerParticle(const ParticleSet<Dim>& p, const FieldSpec& spec)
 {
     std::vector<const FieldValue*> perRegion(p.regions.size(), nullptr);
     for (const auto& [name, value] : spec.regions) {

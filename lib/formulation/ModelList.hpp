@@ -35,8 +35,7 @@ struct ModelList {
 
 private:
     template <class Model>
-    static void readIf(const std::string& type, const Dictionary& d, const ModelContext& c,
-                       std::optional<Variant>& out)
+    static void readIf(const std::string& type, const Dictionary& d, const ModelContext& c, std::optional<Variant>& out)
     {
         if (type != Model::name) return;
         std::vector<std::string> allowed = Model::keys();

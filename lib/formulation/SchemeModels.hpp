@@ -14,11 +14,11 @@ struct SchemeModels {
     std::string kernel = "cubicSpline"; // a name of sph/KernelRegistry.hpp
     AnyViscosity viscosity = ArtificialViscosity{};
     AnyWallModel walls = VirtualRepulsiveWalls{};
-    bool summationDensity = false;      // density: { equation: summation } (else continuity)
+    bool summationDensity = false; // density: { equation: summation } (else continuity)
     AnyDensityFilter filter = NoFilter{};
     AnyDensityDiffusion diffusion = NoDensityDiffusion{};
     AnyEnergyModel energy = NoEnergy{};
-    double xsphEpsilon = 0.0;           // eq. 32 of the paper; 0 switches XSPH off
+    double xsphEpsilon = 0.0; // eq. 32 of the paper; 0 switches XSPH off
     // Transport-velocity formulation (Adami, Hu & Adams 2013): the background pressure p_b that
     // keeps the particles evenly spread; 0 switches the formulation off.
     double backgroundPressure = 0.0;

@@ -38,7 +38,8 @@ ColumnHeight<Dim>::ColumnHeight(const FunctionObjectSettings& settings, const st
     this->addColumn("height", "m");
 }
 
-template <int Dim> void ColumnHeight<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
+template <int Dim>
+void ColumnHeight<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
 {
     double height = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < particles.fluidCount; ++i) {

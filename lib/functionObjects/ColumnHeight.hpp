@@ -9,7 +9,8 @@
 
 namespace marea {
 
-template <int Dim> class ColumnHeight : public TabulatedFunctionObject<Dim> {
+template <int Dim>
+class ColumnHeight : public TabulatedFunctionObject<Dim> {
 public:
     static constexpr const char* typeName = "columnHeight";
 

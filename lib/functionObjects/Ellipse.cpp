@@ -24,7 +24,8 @@ Ellipse<Dim>::Ellipse(const FunctionObjectSettings& settings, const std::vector<
     this->addColumn("angle", "deg");
 }
 
-template <int Dim> void Ellipse<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
+template <int Dim>
+void Ellipse<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
 {
     if constexpr (Dim == 2) {
         double totalMass = 0.0;

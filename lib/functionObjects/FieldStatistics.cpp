@@ -21,7 +21,8 @@ FieldStatistics<Dim>::FieldStatistics(const FunctionObjectSettings& settings, co
     this->addColumn("count", "-");
 }
 
-template <int Dim> void FieldStatistics<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
+template <int Dim>
+void FieldStatistics<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
 {
     constexpr double inf = std::numeric_limits<double>::infinity();
     double mass = 0.0, kinetic = 0.0, maxSpeed2 = 0.0;

@@ -7,7 +7,8 @@
 
 namespace marea {
 
-template <int Dim> class FieldStatistics : public TabulatedFunctionObject<Dim> {
+template <int Dim>
+class FieldStatistics : public TabulatedFunctionObject<Dim> {
 public:
     static constexpr const char* typeName = "fieldStatistics";
 

@@ -15,7 +15,8 @@ public:
     // Stops with an InputError when `region` names no region, or a wall region.
     FluidSelection(const Dictionary& dict, const std::vector<Region>& regions);
 
-    template <int Dim> bool contains(const ParticleSet<Dim>& particles, std::size_t i) const
+    template <int Dim>
+    bool contains(const ParticleSet<Dim>& particles, std::size_t i) const
     {
         return i < particles.fluidCount && (index_ < 0 || particles.region[i] == index_);
     }

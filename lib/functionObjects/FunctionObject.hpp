@@ -9,7 +9,8 @@
 
 namespace marea {
 
-template <int Dim> class FunctionObject {
+template <int Dim>
+class FunctionObject {
 public:
     explicit FunctionObject(std::string name) : name_(std::move(name)) {}
     virtual ~FunctionObject() = default;

@@ -18,7 +18,8 @@ namespace {
 
 // A function object type is one class template with a static typeName and the constructor
 // (settings, regions); adding one means adding it to RegisteredFunctionObjects.
-template <template <int> class... Types> struct FunctionObjectList {
+template <template <int> class... Types>
+struct FunctionObjectList {
     static std::vector<std::string> names() { return {Types<2>::typeName...}; }
 
     template <int Dim>

@@ -13,7 +13,8 @@ namespace marea {
 
 namespace {
 
-template <int Dim> std::vector<Vector<Dim>> readPoints(const Dictionary& dict)
+template <int Dim>
+std::vector<Vector<Dim>> readPoints(const Dictionary& dict)
 {
     const char* example =
         Dim == 2 ? "write them as points: [(0.5 0.1), (1 0.2)]" : "write them as points: [(0.5 0.1 0), (1 0.2 0)]";
@@ -115,7 +116,8 @@ Probes<Dim>::Probes(const FunctionObjectSettings& settings, const std::vector<Re
     }
 }
 
-template <int Dim> void Probes<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
+template <int Dim>
+void Probes<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
 {
     if (!(particles.h > 0.0)) return;
     const CubicSpline<Dim> kernel(particles.h);

@@ -10,7 +10,8 @@
 
 namespace marea {
 
-template <int Dim> class Probes : public TabulatedFunctionObject<Dim> {
+template <int Dim>
+class Probes : public TabulatedFunctionObject<Dim> {
 public:
     static constexpr const char* typeName = "probes";
 

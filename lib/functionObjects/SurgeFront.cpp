@@ -32,7 +32,8 @@ SurgeFront<Dim>::SurgeFront(const FunctionObjectSettings& settings, const std::v
     this->addColumn("front", "m");
 }
 
-template <int Dim> void SurgeFront<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
+template <int Dim>
+void SurgeFront<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
 {
     double front = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < particles.fluidCount; ++i) {

@@ -12,7 +12,8 @@
 
 namespace marea {
 
-template <int Dim> class SurgeFront : public TabulatedFunctionObject<Dim> {
+template <int Dim>
+class SurgeFront : public TabulatedFunctionObject<Dim> {
 public:
     static constexpr const char* typeName = "surgeFront";
 

@@ -20,17 +20,20 @@ TabulatedFunctionObject<Dim>::TabulatedFunctionObject(const FunctionObjectSettin
              writeInterval_ > 0.0 ? fmt::format("{:g} s", writeInterval_) : std::string("0 (every time step)"));
 }
 
-template <int Dim> void TabulatedFunctionObject<Dim>::describe(const std::string& key, const std::string& value)
+template <int Dim>
+void TabulatedFunctionObject<Dim>::describe(const std::string& key, const std::string& value)
 {
     settings_.emplace_back(key, value);
 }
 
-template <int Dim> void TabulatedFunctionObject<Dim>::addColumn(std::string name, std::string unit)
+template <int Dim>
+void TabulatedFunctionObject<Dim>::addColumn(std::string name, std::string unit)
 {
     columns_.push_back({std::move(name), std::move(unit)});
 }
 
-template <int Dim> void TabulatedFunctionObject<Dim>::open(const std::filesystem::path& directory)
+template <int Dim>
+void TabulatedFunctionObject<Dim>::open(const std::filesystem::path& directory)
 {
     file_ = DatFile(directory / (this->name() + ".dat"));
     file_.writeLine(fmt::format("# Function object: {}", this->name()));
@@ -45,7 +48,8 @@ template <int Dim> void TabulatedFunctionObject<Dim>::open(const std::filesystem
     values_.assign(columns_.size(), std::nan(""));
 }
 
-template <int Dim> bool TabulatedFunctionObject<Dim>::due(double time)
+template <int Dim>
+bool TabulatedFunctionObject<Dim>::due(double time)
 {
     // Writes land on multiples of writeInterval, as OpenFOAM's runTime control does, so a
     // restarted run continues the same sequence of times.
@@ -73,12 +77,14 @@ void TabulatedFunctionObject<Dim>::execute(const ParticleSet<Dim>& particles, do
     file_.writeLine(line_);
 }
 
-template <int Dim> void TabulatedFunctionObject<Dim>::finish()
+template <int Dim>
+void TabulatedFunctionObject<Dim>::finish()
 {
     file_.close();
 }
 
-template <int Dim> std::string formatVector(const Vector<Dim>& v)
+template <int Dim>
+std::string formatVector(const Vector<Dim>& v)
 {
     std::string out = "(";
     for (int d = 0; d < Dim; ++d) out += fmt::format("{}{:g}", d ? " " : "", v[d]);

@@ -17,7 +17,8 @@ struct TableColumn {
     std::string unit;
 };
 
-template <int Dim> class TabulatedFunctionObject : public FunctionObject<Dim> {
+template <int Dim>
+class TabulatedFunctionObject : public FunctionObject<Dim> {
 public:
     void open(const std::filesystem::path& directory) final;
     void execute(const ParticleSet<Dim>& particles, double time, long long step) final;
@@ -52,7 +53,8 @@ private:
 };
 
 // Helpers the function objects share for their headers and keys.
-template <int Dim> std::string formatVector(const Vector<Dim>& v);
+template <int Dim>
+std::string formatVector(const Vector<Dim>& v);
 
 // The unit of mass, and of what scales with it, per unit depth in 2D (m = rho dx^2).
 std::string perDepth(int dim, const std::string& unit);

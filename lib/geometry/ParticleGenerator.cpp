@@ -164,7 +164,8 @@ void append(GeneratedParticles& out, const RegionParticles& particles, std::int3
 }
 
 // Keeps the particles for which keep(i) holds, in order, and numbers the ids again.
-template <class Keep> void keepParticles(GeneratedParticles& out, Keep&& keep)
+template <class Keep>
+void keepParticles(GeneratedParticles& out, Keep&& keep)
 {
     const auto dim = static_cast<std::size_t>(out.dimension);
     std::size_t kept = 0;

@@ -20,7 +20,8 @@
 
 namespace marea {
 
-template <int Dim> class CellList {
+template <int Dim>
+class CellList {
 public:
     CellList(const Vector<Dim>& lower, const Vector<Dim>& upper, double radius, std::array<bool, Dim> periodic = {},
              int cellsPerRadius = 1)
@@ -82,7 +83,8 @@ public:
 
     // Calls f(j, shift) for every particle j in the cells adjacent to point (its own
     // included); x_j + shift is the image of j next to the point (zero without periodicity).
-    template <class F> void forEachCandidate(const Vector<Dim>& point, F&& f) const
+    template <class F>
+    void forEachCandidate(const Vector<Dim>& point, F&& f) const
     {
         std::int64_t c[Dim];
         for (int d = 0; d < Dim; ++d)
@@ -129,7 +131,10 @@ public:
         });
     }
 
-    double radius() const { return radius_; }
+    double radius() const
+    {
+        return radius_;
+    }
 
     // Brings a point back into the domain along the periodic axes.
     void wrap(Vector<Dim>& x) const
@@ -181,7 +186,8 @@ private:
         }
     }
 
-    template <class F> void forEachPeriodicCandidate(const std::int64_t (&c)[Dim], F& f) const
+    template <class F>
+    void forEachPeriodicCandidate(const std::int64_t (&c)[Dim], F& f) const
     {
         std::array<int, Dim> offset;
         offset.fill(-reach_);

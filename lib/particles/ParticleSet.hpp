@@ -13,7 +13,8 @@
 
 namespace marea {
 
-template <int Dim> struct ParticleSet {
+template <int Dim>
+struct ParticleSet {
     std::vector<Vector<Dim>> position;
     std::vector<Vector<Dim>> velocity;
     std::vector<Vector<Dim>> normal; // unit wall normal into the fluid; zero for fluid

@@ -10,7 +10,8 @@ namespace marea {
 
 namespace {
 
-template <int Dim> std::vector<Vector<Dim>> unpack(const std::vector<double>& flat, std::size_t n)
+template <int Dim>
+std::vector<Vector<Dim>> unpack(const std::vector<double>& flat, std::size_t n)
 {
     std::vector<Vector<Dim>> out(n);
     for (std::size_t i = 0; i < n; ++i)
@@ -19,7 +20,8 @@ template <int Dim> std::vector<Vector<Dim>> unpack(const std::vector<double>& fl
 }
 
 // Particles [begin, end) of a vector field as one array of doubles, read in place.
-template <int Dim> std::span<const double> flat(const std::vector<Vector<Dim>>& v, std::size_t begin, std::size_t end)
+template <int Dim>
+std::span<const double> flat(const std::vector<Vector<Dim>>& v, std::size_t begin, std::size_t end)
 {
     static_assert(sizeof(Vector<Dim>) == Dim * sizeof(double));
     if (begin == end) return {};
@@ -48,7 +50,8 @@ std::size_t countLeadingFluid(const std::vector<std::uint8_t>& kind, const std::
 
 } // namespace
 
-template <int Dim> ParticleSet<Dim> particleSetFromFile(const ParticleFileData& f)
+template <int Dim>
+ParticleSet<Dim> particleSetFromFile(const ParticleFileData& f)
 {
     const std::string file = "constant/particles.h5";
     if (f.dimension != Dim)
@@ -73,7 +76,8 @@ template <int Dim> ParticleSet<Dim> particleSetFromFile(const ParticleFileData& 
     return p;
 }
 
-template <int Dim> ParticleSet<Dim> particleSetFromState(const StateFileData& s)
+template <int Dim>
+ParticleSet<Dim> particleSetFromState(const StateFileData& s)
 {
     ParticleSet<Dim> p;
     const std::size_t n = s.size();
@@ -125,7 +129,8 @@ StateSnapshot<Dim>::StateSnapshot(const ParticleSet<Dim>& p, double time, double
     s.regionKinds = regionKinds_;
 }
 
-template <int Dim> VtpView vtpOf(const ParticleSet<Dim>& p, bool fluid)
+template <int Dim>
+VtpView vtpOf(const ParticleSet<Dim>& p, bool fluid)
 {
     const std::size_t begin = fluid ? 0 : p.fluidCount;
     const std::size_t end = fluid ? p.fluidCount : p.size();

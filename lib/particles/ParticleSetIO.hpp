@@ -8,14 +8,17 @@
 
 namespace marea {
 
-template <int Dim> ParticleSet<Dim> particleSetFromFile(const ParticleFileData& file);
+template <int Dim>
+ParticleSet<Dim> particleSetFromFile(const ParticleFileData& file);
 
-template <int Dim> ParticleSet<Dim> particleSetFromState(const StateFileData& state);
+template <int Dim>
+ParticleSet<Dim> particleSetFromState(const StateFileData& state);
 
 // A particle set as state.h5 content for writing: views of its arrays, plus the few it
 // keeps in another form (the kind of each particle, the region table). The view points into
 // the set and into this object, so neither may change or go while it is in use.
-template <int Dim> class StateSnapshot {
+template <int Dim>
+class StateSnapshot {
 public:
     StateSnapshot(const ParticleSet<Dim>& p, double time, double deltaT, long long step);
     StateSnapshot(const StateSnapshot&) = delete;
@@ -33,6 +36,7 @@ private:
 // The fluid (fluid = true) or the wall particles as VTK point data, read in place: velocity
 // (3 components), pressure, density, mass, temperature when the case has one, id and region;
 // the walls add their normal. The view points into p.
-template <int Dim> VtpView vtpOf(const ParticleSet<Dim>& p, bool fluid);
+template <int Dim>
+VtpView vtpOf(const ParticleSet<Dim>& p, bool fluid);
 
 } // namespace marea

@@ -19,20 +19,23 @@
 namespace marea {
 
 // A field as a flat array of scalars: a vector field is Dim doubles a particle, contiguous.
-template <class T> struct ScalarsOf {
+template <class T>
+struct ScalarsOf {
     static_assert(std::is_arithmetic_v<T>);
     using type = T;
     static constexpr std::size_t count = 1;
     static T* data(std::vector<T>& values) { return values.data(); }
 };
-template <int D> struct ScalarsOf<Vector<D>> {
+template <int D>
+struct ScalarsOf<Vector<D>> {
     static_assert(sizeof(Vector<D>) == D * sizeof(double), "fixed-size vectors hold their doubles and nothing else");
     using type = double;
     static constexpr std::size_t count = D;
     static double* data(std::vector<Vector<D>>& values) { return values.empty() ? nullptr : values.front().data(); }
 };
 
-template <int Dim> class Reordering {
+template <int Dim>
+class Reordering {
 public:
     // The new order: order()[k] is the old index of the particle that goes to place k.
     const std::vector<std::uint32_t>& compute(const CellList<Dim>& cells, std::size_t fluidCount, std::size_t total)
@@ -62,7 +65,8 @@ public:
     // Puts values[order()[k]] at place k for the fluid (the walls keep their places). One
     // byte buffer as large as the largest field (a vector) serves every field: 16 bytes a
     // fluid particle in 2D, where a buffer per element type would hold 36.
-    template <class T> void permute(std::vector<T>& values)
+    template <class T>
+    void permute(std::vector<T>& values)
     {
         using Scalar = typename ScalarsOf<T>::type;
         constexpr std::size_t count = ScalarsOf<T>::count;

@@ -15,12 +15,15 @@
 
 namespace marea {
 
-template <template <int> class... Kernels> struct KernelList {
-    template <int Dim> using Variant = std::variant<Kernels<Dim>...>;
+template <template <int> class... Kernels>
+struct KernelList {
+    template <int Dim>
+    using Variant = std::variant<Kernels<Dim>...>;
 
     static std::vector<std::string> names() { return {Kernels<2>::name...}; }
 
-    template <int Dim> static Variant<Dim> make(const std::string& name, double h)
+    template <int Dim>
+    static Variant<Dim> make(const std::string& name, double h)
     {
         std::variant<std::monostate, Kernels<Dim>...> found;
         ((name == Kernels<Dim>::name ? void(found.template emplace<Kernels<Dim>>(h)) : void()), ...);
@@ -41,14 +44,16 @@ template <template <int> class... Kernels> struct KernelList {
 
 using RegisteredKernels = KernelList<CubicSpline, WendlandC2, QuinticSpline, Gaussian>;
 
-template <int Dim> using AnyKernel = RegisteredKernels::Variant<Dim>;
+template <int Dim>
+using AnyKernel = RegisteredKernels::Variant<Dim>;
 
 inline std::vector<std::string> kernelNames()
 {
     return RegisteredKernels::names();
 }
 
-template <int Dim> AnyKernel<Dim> makeKernel(const std::string& name, double h)
+template <int Dim>
+AnyKernel<Dim> makeKernel(const std::string& name, double h)
 {
     return RegisteredKernels::make<Dim>(name, h);
 }

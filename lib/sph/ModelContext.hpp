@@ -7,12 +7,12 @@ namespace marea {
 
 struct ModelContext {
     int dimension = 2;
-    double dx = 0.0;   // initial particle spacing
-    double h = 0.0;    // smoothing length
-    double rho0 = 0.0; // reference density
-    double c0 = 0.0;   // numerical speed of sound
-    double nu = 0.0;   // kinematic viscosity; 0 when constant/physicalProperties gives none
-    std::optional<double> Cv, k; // specific heat and conductivity, for the energy equation
+    double dx = 0.0;                  // initial particle spacing
+    double h = 0.0;                   // smoothing length
+    double rho0 = 0.0;                // reference density
+    double c0 = 0.0;                  // numerical speed of sound
+    double nu = 0.0;                  // kinematic viscosity; 0 when constant/physicalProperties gives none
+    std::optional<double> Cv, k;      // specific heat and conductivity, for the energy equation
     bool hasTemperatureField = false; // 0/T exists
     bool latticeWalls = false;        // the walls are lattice rows behind the wall surface (else on it)
     // The equation of state's P = B ((rho/rho0)^gamma - 1) (gamma 1, B = c0^2 rho0 for the linear one),

@@ -21,7 +21,8 @@
 
 namespace marea {
 
-template <int Dim> struct TransportSums {
+template <int Dim>
+struct TransportSums {
     Vector<Dim> background = Vector<Dim>::Zero(); // sum_j (V_i^2 + V_j^2) grad_i W_ij
     Vector<Dim> stress = Vector<Dim>::Zero();     // sum_j (V_i^2 + V_j^2) (A_i + A_j)/2 . grad_i W_ij
 

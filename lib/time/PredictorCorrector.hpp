@@ -9,7 +9,8 @@
 
 namespace marea {
 
-template <int Dim> class PredictorCorrector {
+template <int Dim>
+class PredictorCorrector {
 public:
     // evaluate(rates) recomputes the rates for the particles' current state. On entry
     // `rates` holds the rates at time n.
@@ -25,7 +26,10 @@ public:
     }
 
     // The state is saved at the start of each step, so a reorder between steps needs nothing.
-    template <class Reorder> void permute(Reorder&) {}
+    template <class Reorder>
+    void permute(Reorder&)
+    {
+    }
 
     // The state at the start of the last step, for writing the last good state.
     void restoreStart(ParticleSet<Dim>& p) const { start_.restore(p); }

@@ -81,8 +81,12 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
     } else {
         particles_.transportCorrection.clear();
     }
-    stepInputs_ = {setup.control.maxCo, particles_.h, setup.physics.c0, setup.control.maxDeltaT,
-                   formulation_.viscousTimeStepLimit(), formulation_.conductionTimeStepLimit()};
+    stepInputs_ = {setup.control.maxCo,
+                   particles_.h,
+                   setup.physics.c0,
+                   setup.control.maxDeltaT,
+                   formulation_.viscousTimeStepLimit(),
+                   formulation_.conductionTimeStepLimit()};
     rates_.resize(particles_.size());
     walls_.viscousVelocity = particles_.velocity;
     walls_.conducts = conductingWalls(particles_, setup.T);

@@ -51,7 +51,8 @@ private:
     std::chrono::steady_clock::time_point start_;
 };
 
-template <int Dim> class Simulation {
+template <int Dim>
+class Simulation {
 public:
     // freshStart: particles come from particles.h5 and take the initial fields of 0/;
     // otherwise they are a restart state at startTime.

@@ -8,7 +8,8 @@
 
 namespace marea {
 
-template <int Dim> struct StepState {
+template <int Dim>
+struct StepState {
     std::vector<Vector<Dim>> position, velocity, transportCorrection;
     std::vector<double> density, temperature;
 
@@ -34,7 +35,8 @@ template <int Dim> struct StepState {
 
 // With the transport velocity, the correction v~ - v = dt/2 a_b that the particles move with
 // over the coming (sub)step, dt the time step (Adami et al. 2013, eq. 15); nothing without.
-template <int Dim> void setTransportCorrection(ParticleSet<Dim>& p, const RateFields<Dim>& rates, double dt)
+template <int Dim>
+void setTransportCorrection(ParticleSet<Dim>& p, const RateFields<Dim>& rates, double dt)
 {
     if (p.transportCorrection.empty()) return;
     const std::ptrdiff_t nFluid = static_cast<std::ptrdiff_t>(p.fluidCount);

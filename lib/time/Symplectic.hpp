@@ -9,7 +9,8 @@
 
 namespace marea {
 
-template <int Dim> class Symplectic {
+template <int Dim>
+class Symplectic {
 public:
     template <class Evaluate>
     void step(ParticleSet<Dim>& p, double dt, double wallDensityFloor, RateFields<Dim>& rates, Evaluate&& evaluate)
@@ -43,7 +44,10 @@ public:
     }
 
     // The state is saved at the start of each step, so a reorder between steps needs nothing.
-    template <class Reorder> void permute(Reorder&) {}
+    template <class Reorder>
+    void permute(Reorder&)
+    {
+    }
 
     // The state at the start of the last step, for writing the last good state.
     void restoreStart(ParticleSet<Dim>& p) const

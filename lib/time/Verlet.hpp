@@ -9,7 +9,8 @@
 
 namespace marea {
 
-template <int Dim> class Verlet {
+template <int Dim>
+class Verlet {
 public:
     explicit Verlet(int correctEvery) : correctEvery_(correctEvery) {}
 
@@ -37,7 +38,8 @@ public:
     }
 
     // After the particles were reordered: the previous state follows them.
-    template <class Reorder> void permute(Reorder& reorder)
+    template <class Reorder>
+    void permute(Reorder& reorder)
     {
         if (previous_.velocity.empty()) return;
         reorder.permute(previous_.position);

@@ -9,8 +9,9 @@
 #include "case/InitialFields.hpp"
 #include "case/ParticleDict.hpp"
 #include "case/PhysicalProperties.hpp"
-#include "case/SphSchemes.hpp"
 #include "core/InputError.hpp"
+#include "formulation/SchemeModels.hpp"
+#include "time/IntegratorRegistry.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -76,7 +77,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     expectOnlyInputError("Dictionary::fromString", [&] { dict = marea::Dictionary::fromString(text, "fuzz"); });
     if (dict) {
         expectOnlyInputError("parseControlDict", [&] { marea::parseControlDict(*dict); });
-        expectOnlyInputError("parseSphSchemes", [&] { marea::parseSphSchemes(*dict); });
+        expectOnlyInputError("readSchemeModels", [&] {
+            marea::ModelContext context;
+            context.dx = 0.01;
+            context.h = 0.0133;
+            context.rho0 = 1000.0;
+            context.c0 = 20.0;
+            context.nu = 1e-6;
+            marea::readSchemeModels(*dict, context);
+            marea::readIntegratorChoice(*dict);
+        });
         expectOnlyInputError("parsePhysicalProperties", [&] { marea::parsePhysicalProperties(*dict); });
         expectOnlyInputError("parseParticleDict", [&] { marea::parseParticleDict(*dict, caseDir); });
     }

@@ -55,14 +55,16 @@ StartPoint chooseStart(const CaseSetup& setup)
                      "use startTime 0, startFrom latestTime, or a time listed by 'ls'");
 }
 
-template <int Dim> Vector<Dim> gravityVector(const std::vector<double>& g)
+template <int Dim>
+Vector<Dim> gravityVector(const std::vector<double>& g)
 {
     Vector<Dim> v;
     for (int d = 0; d < Dim; ++d) v[d] = g[static_cast<std::size_t>(d)];
     return v;
 }
 
-template <int Dim> int runCase(const CaseSetup& setup, ParticleFileData file)
+template <int Dim>
+int runCase(const CaseSetup& setup, ParticleFileData file)
 {
     const DomainBounds domain{file.domainMin, file.domainMax, file.periodic};
     const StartPoint start = chooseStart(setup);

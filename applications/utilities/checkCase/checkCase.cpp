@@ -3,13 +3,13 @@
 // particles per region, dx, h, c0, the first time step, the number of steps and writes, and
 // a rough run time. Exit status: 0 the case is good, 1 bad input (the message says what).
 #include "case/CaseSetup.hpp"
-#include "formulation/Formulation.hpp"
 #include "case/CommandLine.hpp"
 #include "case/ParticleDict.hpp"
 #include "core/InputError.hpp"
 #include "formats/ParticleFile.hpp"
 #include "formats/StateFile.hpp"
 #include "formats/TimeName.hpp"
+#include "formulation/Formulation.hpp"
 #include "functionObjects/FunctionObjects.hpp"
 #include "geometry/ParticleGenerator.hpp"
 #include "time/TimeStepControl.hpp"
@@ -169,7 +169,8 @@ void check(const fs::path& caseDir, const std::vector<std::string>& sets)
     for (const double g : setup.gravity) gravity += g * g;
     // The solver's own formulation: its models read their entries (a bad one stops here) and give
     // the time-step limits wcsph applies.
-    const ModelLimits limits = file.dimension == 3 ? modelLimits<3>(setup, file.dx, h) : modelLimits<2>(setup, file.dx, h);
+    const ModelLimits limits =
+        file.dimension == 3 ? modelLimits<3>(setup, file.dx, h) : modelLimits<2>(setup, file.dx, h);
     marea::TimeStepInputs inputs{c.maxCo, h, setup.physics.c0, c.maxDeltaT};
     inputs.viscousLimit = limits.viscous;
     inputs.conductionLimit = limits.conduction;

@@ -25,7 +25,10 @@ struct MlsFilter {
     int every = 30;
 
     static std::vector<std::string> keys() { return {"every"}; }
-    static MlsFilter read(const ModelEntries& e, const ModelContext&) { return {e.integer("every", 30, 1, 1000000000)}; }
+    static MlsFilter read(const ModelEntries& e, const ModelContext&)
+    {
+        return {e.integer("every", 30, 1, 1000000000)};
+    }
     std::string describe() const { return fmt::format("MLS filter (first order) every {} steps", every); }
 
     template <int Dim, class Kernel>

@@ -24,7 +24,10 @@ struct ShepardFilter {
     int every = 30; // the paper applies it every 30 steps
 
     static std::vector<std::string> keys() { return {"every"}; }
-    static ShepardFilter read(const ModelEntries& e, const ModelContext&) { return {e.integer("every", 30, 1, 1000000000)}; }
+    static ShepardFilter read(const ModelEntries& e, const ModelContext&)
+    {
+        return {e.integer("every", 30, 1, 1000000000)};
+    }
     std::string describe() const { return fmt::format("Shepard filter every {} steps", every); }
 
     template <int Dim, class Kernel>

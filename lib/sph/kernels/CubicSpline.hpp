@@ -4,7 +4,8 @@
 
 namespace marea {
 
-template <int Dim> class CubicSpline {
+template <int Dim>
+class CubicSpline {
 public:
     static constexpr const char* name = "cubicSpline";
     static constexpr double supportInH = 2.0;

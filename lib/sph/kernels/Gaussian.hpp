@@ -7,7 +7,8 @@
 
 namespace marea {
 
-template <int Dim> class Gaussian {
+template <int Dim>
+class Gaussian {
 public:
     static constexpr const char* name = "gaussian";
     static constexpr double supportInH = 3.0;

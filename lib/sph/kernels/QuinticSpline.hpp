@@ -4,7 +4,8 @@
 
 namespace marea {
 
-template <int Dim> class QuinticSpline {
+template <int Dim>
+class QuinticSpline {
 public:
     static constexpr const char* name = "quinticSpline";
     static constexpr double supportInH = 3.0;

@@ -4,7 +4,8 @@
 
 namespace marea {
 
-template <int Dim> class WendlandC2 {
+template <int Dim>
+class WendlandC2 {
 public:
     static constexpr const char* name = "wendlandC2";
     static constexpr double supportInH = 2.0;

@@ -13,10 +13,10 @@ namespace marea {
 template <int Dim>
 struct DensityDiffusion {
     bool on = false;
-    bool hydrostatic = false;  // Fourtakas' correction
-    double scale = 0.0;        // delta h c0
+    bool hydrostatic = false; // Fourtakas' correction
+    double scale = 0.0;       // delta h c0
     double rho0 = 1000.0;
-    double eosB = 1.0;         // the equation of state's B and gamma, for rhoH
+    double eosB = 1.0; // the equation of state's B and gamma, for rhoH
     double eosGamma = 1.0;
     Vector<Dim> gravity = Vector<Dim>::Zero();
 

@@ -25,7 +25,10 @@ struct ArtificialViscosity : ViscosityModel {
         a.eta2 = c.eta2();
         return a;
     }
-    std::string describe() const { return fmt::format("artificial (Monaghan), alpha = {:g}, beta = {:g}", alpha, beta); }
+    std::string describe() const
+    {
+        return fmt::format("artificial (Monaghan), alpha = {:g}, beta = {:g}", alpha, beta);
+    }
 
     double pi(double rhoi, double rhoj, double vDotR, double r2) const
     {

@@ -14,9 +14,9 @@ namespace marea {
 
 template <int Dim>
 struct FluidAroundWall {
-    double weight = 0.0;                           // sum_f W_wf
-    double gauge = 0.0;                            // sum_f (p_f - p_rest + rho_f g . r_wf) W_wf
-    Vector<Dim> velocity = Vector<Dim>::Zero();    // sum_f v_f W_wf
+    double weight = 0.0;                        // sum_f W_wf
+    double gauge = 0.0;                         // sum_f (p_f - p_rest + rho_f g . r_wf) W_wf
+    Vector<Dim> velocity = Vector<Dim>::Zero(); // sum_f v_f W_wf
 };
 
 template <int Dim, class Kernel>

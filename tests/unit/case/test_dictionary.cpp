@@ -103,7 +103,8 @@ TEST(Dictionary, OverridesReplaceNestedEntries)
         std::ofstream(dir / "system" / "sphSchemes") << "kernel: { type: cubicSpline }\n";
         std::ofstream(dir / "system" / "controlDict") << goodControl;
     }
-    EXPECT_EQ(readSphSchemes(dir, {{"kernel/type", "wendlandC2"}}).dict.subDict("kernel").getString("type"), "wendlandC2");
+    EXPECT_EQ(readSphSchemes(dir, {{"kernel/type", "wendlandC2"}}).dict.subDict("kernel").getString("type"),
+              "wendlandC2");
     EXPECT_DOUBLE_EQ(readControlDict(dir, {{"endTime", "0.25"}}).endTime, 0.25);
     std::filesystem::remove_all(dir);
 }

@@ -68,7 +68,8 @@ void expectSame(const marea::ParticleFileData& a, const marea::ParticleFileData&
     EXPECT_EQ(a.domainMax, b.domainMax);
 }
 
-template <typename F> marea::InputError inputErrorOf(F&& f)
+template <typename F>
+marea::InputError inputErrorOf(F&& f)
 {
     try {
         f();

@@ -86,7 +86,8 @@ void expectSame(const marea::StateFileData& a, const marea::StateFileData& b)
     EXPECT_EQ(a.regionKinds, b.regionKinds);
 }
 
-template <typename T> void replaceDataset(const fs::path& file, const char* name, hid_t type, std::vector<T> values)
+template <typename T>
+void replaceDataset(const fs::path& file, const char* name, hid_t type, std::vector<T> values)
 {
     const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);

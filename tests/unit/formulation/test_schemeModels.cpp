@@ -37,14 +37,17 @@ ModelContext waterContext()
     return c;
 }
 
-SchemeModels schemeModels(const Dictionary& d) { return readSchemeModels(d, waterContext()); }
+SchemeModels schemeModels(const Dictionary& d)
+{
+    return readSchemeModels(d, waterContext());
+}
 
 } // namespace
 
 TEST(SchemeModels, BadChoiceListsValidOnes)
 {
-    const auto e = errorOf(
-        [] { schemeModels(Dictionary::fromString("kernel: { type: cubicSpilne }\n", "system/sphSchemes")); });
+    const auto e =
+        errorOf([] { schemeModels(Dictionary::fromString("kernel: { type: cubicSpilne }\n", "system/sphSchemes")); });
     EXPECT_EQ(e.key(), "kernel.type");
     EXPECT_NE(std::string(e.what()).find("wendlandC2"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("did you mean 'cubicSpline'"), std::string::npos);
@@ -65,7 +68,9 @@ TEST(SchemeModels, WallTemperatureDefaultsToWhereTheWallParticlesAre)
         return std::get<HeatConduction>(schemeModels(Dictionary::fromString(text, "system/sphSchemes")).energy)
             .mirroredWalls;
     };
-    auto schemes = [](const std::string& text) { return schemeModels(Dictionary::fromString(text, "system/sphSchemes")); };
+    auto schemes = [](const std::string& text) {
+        return schemeModels(Dictionary::fromString(text, "system/sphSchemes"));
+    };
     // adami walls are lattice rows behind the wall surface: mirrored; the seed's walls sit on it: fixed.
     EXPECT_TRUE(mirrored("walls: { type: adami }\nenergy: { type: conduction }\n"));
     EXPECT_FALSE(mirrored("energy: { type: conduction }\n"));

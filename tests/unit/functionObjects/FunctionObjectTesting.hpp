@@ -115,7 +115,8 @@ ParticleSet<Dim> particlesAt(const std::vector<Vector<Dim>>& fluid, const std::v
 
 // Builds the entries in a fresh case, executes them once at time 0 and returns the values
 // of the one line each wrote (time excluded), entry after entry.
-template <int Dim> std::vector<double> sampleOnce(const std::string& entries, const ParticleSet<Dim>& particles)
+template <int Dim>
+std::vector<double> sampleOnce(const std::string& entries, const ParticleSet<Dim>& particles)
 {
     TempCase tempCase;
     const auto settings = functionsOf(entries);

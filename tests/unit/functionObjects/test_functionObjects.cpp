@@ -18,7 +18,8 @@ bool mentions(const std::string& text, const std::string& word)
     return text.find(word) != std::string::npos;
 }
 
-template <int Dim> InputError makeError(const std::string& entries)
+template <int Dim>
+InputError makeError(const std::string& entries)
 {
     TempCase tempCase;
     const auto e =

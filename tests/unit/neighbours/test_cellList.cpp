@@ -14,7 +14,8 @@
 
 using namespace marea;
 
-template <int Dim> void compareWithBruteForce(int cellsPerRadius = 1)
+template <int Dim>
+void compareWithBruteForce(int cellsPerRadius = 1)
 {
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> coordinate(0.0, 1.0);
@@ -105,7 +106,8 @@ namespace {
 // Particles placed inside known cells of a grid of cellSize over [0, cells[d] cellSize):
 // `perCell[c]` particles in cell c (zero leaves it empty), each away from the cell's faces so
 // its cell does not hang on round-off, in a shuffled index order.
-template <int Dim> struct Placed {
+template <int Dim>
+struct Placed {
     std::vector<Vector<Dim>> x;
     std::vector<std::int64_t> cell; // of each particle
 };
@@ -137,7 +139,8 @@ Placed<Dim> placeInCells(const std::array<int, Dim>& cells, double cellSize, con
 }
 
 // The expected order: indices sorted by (cell, index).
-template <int Dim> std::vector<std::uint32_t> expectedOrder(const Placed<Dim>& placed)
+template <int Dim>
+std::vector<std::uint32_t> expectedOrder(const Placed<Dim>& placed)
 {
     std::vector<std::uint32_t> order(placed.x.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
@@ -157,7 +160,8 @@ std::vector<int> randomFilling(std::size_t cellCount, unsigned seed)
 }
 
 // Runs f with n OpenMP threads, then restores the previous count.
-template <class F> void withThreads(int n, F&& f)
+template <class F>
+void withThreads(int n, F&& f)
 {
     const int before = omp_get_max_threads();
     omp_set_num_threads(n);

@@ -6,35 +6,132 @@
 #include "particles/ParticleSet.hpp"
 #include "sph/FluidRates.hpp"
 #include "sph/KernelRegistry.hpp"
+#include "sph/viscosity/ArtificialViscosity.hpp"
+#include "sph/viscosity/MorrisArtificialViscosity.hpp"
+#include "sph/viscosity/MorrisViscosity.hpp"
+#include "sph/viscosity/NoViscosity.hpp"
 
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
-namespace marea::pairLoopTesting {
+namespace marea {
+
+// The viscous coefficients of every viscosity model at once, so one test setup serves them all.
+struct ViscosityCoefficients {
+    double mu = 0.0, alpha = 0.0, beta = 0.0, c0 = 0.0, h = 0.0, eta2 = 0.0;
+};
+
+enum class DensityDiffusionKind { none, molteniColagrossi, fourtakas };
+
+// Everything the pair loop takes besides the particles, as the tests set it up: the viscosity's
+// coefficients and the run-time terms; ratesOf turns it into the loop's viscosity model and
+// PairTerms as lib/formulation does.
+template <int Dim>
+struct PairSetup {
+    ViscosityCoefficients viscosity;
+    RepulsiveWallForce repulsive{0.0, 1.0, 1.0};
+    bool wallsInSums = true;
+    bool repulsiveWalls = true;
+    bool wallContinuity = true;
+    double xsphEpsilon = 0.0;
+    Vector<Dim> gravity = Vector<Dim>::Zero();
+    DensityDiffusionKind diffusion = DensityDiffusionKind::none;
+    double diffusionScale = 0.0;
+    double rho0 = 1000.0, eosB = 1.0, eosGamma = 1.0;
+    bool conduction = false;
+    double conductionScale = 0.0;
+    double backgroundPressure = 0.0;
+    double wallPressureFloor = 0.0;
+};
+
+namespace pairLoopTesting {
+
+template <class Visc>
+Visc viscosityOf(const ViscosityCoefficients& c)
+{
+    MorrisViscosity morris;
+    morris.mu = c.mu;
+    morris.h = c.h;
+    morris.eta2 = c.eta2;
+    ArtificialViscosity artificial;
+    artificial.alpha = c.alpha;
+    artificial.beta = c.beta;
+    artificial.c0 = c.c0;
+    artificial.h = c.h;
+    artificial.eta2 = c.eta2;
+    if constexpr (std::is_same_v<Visc, MorrisViscosity>)
+        return morris;
+    else if constexpr (std::is_same_v<Visc, ArtificialViscosity>)
+        return artificial;
+    else if constexpr (std::is_same_v<Visc, MorrisArtificialViscosity>)
+        return {{}, morris, artificial};
+    else
+        return Visc{};
+}
+
+template <int Dim>
+PairTerms<Dim> termsOf(const PairSetup<Dim>& m)
+{
+    PairTerms<Dim> t;
+    t.wallsInSums = m.wallsInSums;
+    t.wallContinuity = m.wallContinuity;
+    t.repulsiveWalls = m.repulsiveWalls;
+    t.repulsive = m.repulsive;
+    t.wallPressureFloor = m.wallPressureFloor;
+    t.eta2 = m.viscosity.eta2;
+    t.xsphEpsilon = m.xsphEpsilon;
+    t.gravity = m.gravity;
+    t.diffusion.on = m.diffusion != DensityDiffusionKind::none;
+    t.diffusion.hydrostatic = m.diffusion == DensityDiffusionKind::fourtakas;
+    t.diffusion.scale = m.diffusionScale;
+    t.diffusion.rho0 = m.rho0;
+    t.diffusion.eosB = m.eosB;
+    t.diffusion.eosGamma = m.eosGamma;
+    t.diffusion.gravity = m.gravity;
+    t.conduction = m.conduction;
+    t.conductionScale = m.conductionScale;
+    t.backgroundPressure = m.backgroundPressure;
+    return t;
+}
+
+// Without walls given, the walls' own velocities and temperatures (plain virtual particles).
+template <int Dim>
+WallFields<Dim> ownWallFields(const ParticleSet<Dim>& p)
+{
+    WallFields<Dim> w;
+    w.viscousVelocity = p.velocity;
+    w.conducts.assign(p.size(), 0);
+    w.conductionTemperature.assign(p.size(), 0.0);
+    return w;
+}
+
+// The rates into existing fields (for integrators that evaluate the rates in place).
+template <class Visc, int Dim, class Kernel>
+void ratesInto(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel, const PairSetup<Dim>& model,
+               const WallFields<Dim>& walls, RateFields<Dim>& rates)
+{
+    const WallFields<Dim> own = walls.viscousVelocity.empty() ? ownWallFields(p) : WallFields<Dim>{};
+    computeRates(p, cells, kernel, viscosityOf<Visc>(model.viscosity), termsOf(model),
+                 walls.viscousVelocity.empty() ? own : walls, rates);
+}
 
 // The rates of every particle of p, as the run's pair loop gives them.
 template <class Visc, int Dim, class Kernel>
 RateFields<Dim> ratesOf(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel,
-                        const PairModel<Dim>& model, const WallFields<Dim>& walls = {})
+                        const PairSetup<Dim>& model, const WallFields<Dim>& walls = {})
 {
     RateFields<Dim> rates;
     rates.resize(p.size());
-    computeRates<Dim, Kernel, Visc>(p, cells, kernel, model, walls, rates);
+    ratesInto<Visc>(p, cells, kernel, model, walls, rates);
     return rates;
 }
 
-// The same into existing fields (for integrators that evaluate the rates in place).
-template <class Visc, int Dim, class Kernel>
-void ratesInto(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel, const PairModel<Dim>& model,
-               const WallFields<Dim>& walls, RateFields<Dim>& rates)
-{
-    computeRates<Dim, Kernel, Visc>(p, cells, kernel, model, walls, rates);
-}
-
 // The viscosity choices of system/sphSchemes, each as (type, its sphSchemes name).
-template <class F> void forEachViscosity(F&& f)
+template <class F>
+void forEachViscosity(F&& f)
 {
     f(NoViscosity{}, "none");
     f(MorrisViscosity{}, "morris");
@@ -43,7 +140,8 @@ template <class F> void forEachViscosity(F&& f)
 }
 
 // Whether a viscosity type has Morris's (non-central) laminar term.
-template <class Visc> constexpr bool hasLaminarTerm()
+template <class Visc>
+constexpr bool hasLaminarTerm()
 {
     return Visc::laminar;
 }
@@ -57,9 +155,10 @@ inline ViscosityCoefficients testViscosity(double h)
 
 // A pair model with only the pair terms: no gravity, no XSPH, walls in the sums, no
 // repulsive force, no pressure floor at walls (a fluid pressure below zero is kept).
-template <int Dim> PairModel<Dim> pairTermsOnly(double h)
+template <int Dim>
+PairSetup<Dim> pairTermsOnly(double h)
 {
-    PairModel<Dim> m;
+    PairSetup<Dim> m;
     m.viscosity = testViscosity(h);
     m.gravity = Vector<Dim>::Zero();
     m.repulsiveWalls = false;
@@ -69,17 +168,16 @@ template <int Dim> PairModel<Dim> pairTermsOnly(double h)
 
 // What the pair loop needs of the walls when they are plain virtual particles: their own
 // velocity for the viscous terms, adiabatic.
-template <int Dim> WallFields<Dim> virtualWalls(const ParticleSet<Dim>& p)
+template <int Dim>
+WallFields<Dim> virtualWalls(const ParticleSet<Dim>& p)
 {
     WallFields<Dim> w;
-    w.viscousVelocity.assign(p.velocity.begin() + static_cast<std::ptrdiff_t>(p.fluidCount), p.velocity.end());
-    w.conducts.assign(p.wallCount(), 0);
-    w.conductionTemperature.assign(p.wallCount(), 0.0);
-    return w;
+    return ownWallFields(p);
 }
 
 // A cell list over the bounding box of p grown by one radius, built.
-template <int Dim> CellList<Dim> cellsAround(const ParticleSet<Dim>& p, double radius, int cellsPerRadius = 1)
+template <int Dim>
+CellList<Dim> cellsAround(const ParticleSet<Dim>& p, double radius, int cellsPerRadius = 1)
 {
     Vector<Dim> lower = p.position.front(), upper = p.position.front();
     for (const auto& x : p.position) {
@@ -92,4 +190,5 @@ template <int Dim> CellList<Dim> cellsAround(const ParticleSet<Dim>& p, double r
     return cells;
 }
 
-} // namespace marea::pairLoopTesting
+} // namespace pairLoopTesting
+} // namespace marea

@@ -34,7 +34,8 @@ inline ParticleSet<2> lattice(int nx, int ny, double dx, const Vector<2>& veloci
 
 // n fluid particles at random in a cube of n dx^Dim, with random velocities, masses within
 // 10% and densities within 2% of water's, and the Tait pressure of their density.
-template <int Dim> ParticleSet<Dim> randomFluid(std::size_t n, double dx, unsigned seed)
+template <int Dim>
+ParticleSet<Dim> randomFluid(std::size_t n, double dx, unsigned seed)
 {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -66,7 +67,8 @@ template <int Dim> ParticleSet<Dim> randomFluid(std::size_t n, double dx, unsign
 // coordinate moved by up to `jitter` dx, with random velocities in [-0.5, 0.5) m/s, masses
 // within 10% and densities within 2% of water's, and the Tait pressure of their density
 // (negative below rho0).
-template <int Dim> ParticleSet<Dim> jitteredLattice(int n, double dx, double jitter, unsigned seed)
+template <int Dim>
+ParticleSet<Dim> jitteredLattice(int n, double dx, double jitter, unsigned seed)
 {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -99,7 +101,8 @@ template <int Dim> ParticleSet<Dim> jitteredLattice(int n, double dx, double jit
 // spacing dx/2 below its first face along axis 0 and along the last axis (x < 0 and, in 2D,
 // y < 0), normals into the fluid, with random velocities in [-0.5, 0.5) m/s and densities
 // within 2% of water's at their Tait pressure, as virtual walls moving and pressed.
-template <int Dim> void addWallLayers(ParticleSet<Dim>& p, int n, int layers, unsigned seed)
+template <int Dim>
+void addWallLayers(ParticleSet<Dim>& p, int n, int layers, unsigned seed)
 {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);

@@ -5,8 +5,8 @@
 #include "neighbours/CellList.hpp"
 #include "sph/EquationOfState.hpp"
 #include "sph/KernelRegistry.hpp"
-#include "sph/MlsFilter.hpp"
-#include "sph/ShepardFilter.hpp"
+#include "sph/density/MlsFilter.hpp"
+#include "sph/density/ShepardFilter.hpp"
 #include "time/PredictorCorrector.hpp"
 #include "time/Symplectic.hpp"
 #include "time/Verlet.hpp"
@@ -25,9 +25,9 @@ namespace {
 
 using particleSets::lattice;
 
-PairModel<2> plainModel(double h)
+PairSetup<2> plainModel(double h)
 {
-    PairModel<2> m;
+    PairSetup<2> m;
     m.viscosity = {1e-3, 0.1, 0.0, 10.0, h, 0.01 * h * h};
     m.wallsInSums = false;
     m.repulsiveWalls = false;
@@ -35,14 +35,15 @@ PairModel<2> plainModel(double h)
 }
 
 template <class Visc = MorrisArtificialViscosity>
-RateFields<2> ratesOf(const ParticleSet<2>& p, const CellList<2>& cells, const PairModel<2>& model)
+RateFields<2> ratesOf(const ParticleSet<2>& p, const CellList<2>& cells, const PairSetup<2>& model)
 {
     return pairLoopTesting::ratesOf<Visc>(p, cells, CubicSpline<2>(p.h), model);
 }
 
 // sum_j f(j, r_ij) over the lattice neighbours j != i within the kernel's support, by brute
 // force: the known answers below, independent of the cell list and the pair loop.
-template <class F> double neighbourSum(const ParticleSet<2>& p, std::size_t i, double radius, F&& f)
+template <class F>
+double neighbourSum(const ParticleSet<2>& p, std::size_t i, double radius, F&& f)
 {
     double sum = 0.0;
     for (std::size_t j = 0; j < p.size(); ++j) {
@@ -215,7 +216,7 @@ TEST(DensityDiffusion, UniformDensityGivesNothing)
     auto p = lattice(12, 12, 0.01, Vector<2>::Zero());
     CellList<2> cells(Vector<2>(0, 0), Vector<2>(0.12, 0.12), 2 * p.h);
     ASSERT_FALSE(cells.build(p.position));
-    for (const auto type : {DensityDiffusion::molteniColagrossi, DensityDiffusion::fourtakas}) {
+    for (const auto type : {DensityDiffusionKind::molteniColagrossi, DensityDiffusionKind::fourtakas}) {
         auto model = plainModel(p.h);
         model.diffusion = type;
         model.diffusionScale = 0.1 * p.h * 10.0;
@@ -238,7 +239,7 @@ TEST(DensityDiffusion, UniformDensityGivesNothing)
                    (r2 + eta2) * p.mass[j] / p.density[j];
         });
     ASSERT_LT(expected, -1.0); // kg/m^3/s: 10 kg/m^3 spread over about h/c0
-    for (const auto type : {DensityDiffusion::molteniColagrossi, DensityDiffusion::fourtakas}) {
+    for (const auto type : {DensityDiffusionKind::molteniColagrossi, DensityDiffusionKind::fourtakas}) {
         auto model = plainModel(p.h);
         model.diffusion = type;
         model.diffusionScale = 0.1 * p.h * 10.0;
@@ -266,9 +267,9 @@ TEST(DensityDiffusion, FourtakasKeepsHydrostaticDensityMolteniDoesNot)
     model.rho0 = rho0;
     model.eosB = c0 * c0 * rho0; // the linear EOS as Tait with gamma = 1
     model.eosGamma = 1.0;
-    model.diffusion = DensityDiffusion::fourtakas;
+    model.diffusion = DensityDiffusionKind::fourtakas;
     const auto fourtakas = ratesOf<NoViscosity>(p, cells, model);
-    model.diffusion = DensityDiffusion::molteniColagrossi;
+    model.diffusion = DensityDiffusionKind::molteniColagrossi;
     const auto molteni = ratesOf<NoViscosity>(p, cells, model);
     const std::size_t top = 6 * 40 + 39;
     for (std::size_t i = 0; i < p.size(); ++i) EXPECT_NEAR(fourtakas.densityRate[i], 0.0, 1e-10);
@@ -307,7 +308,8 @@ TEST(Periodic, LatticeWithUniformVelocityKeepsIt)
 }
 
 // A lone particle under gravity: every integrator is exact for a constant acceleration.
-template <class Integrator> void checkFreeFall(Integrator integrator)
+template <class Integrator>
+void checkFreeFall(Integrator integrator)
 {
     ParticleSet<2> p = lattice(1, 1, 0.01, Vector<2>(1.0, 2.0));
     const Vector<2> x0 = p.position[0], v0 = p.velocity[0], g(0.0, -9.81);
@@ -344,7 +346,7 @@ TEST(MlsFilter, KeepsUniformAndLinearDensityEverywhereAndSmoothsNoise)
     const CubicSpline<2> kernel(p.h);
     std::vector<double> scratch;
     for (std::size_t i = 0; i < p.size(); ++i) p.mass[i] = p.density[i] * 0.01 * 0.01;
-    applyMlsFilter(p, cells, kernel, false, scratch);
+    MlsFilter{}.apply(p, cells, kernel, false, scratch);
     for (std::size_t i = 0; i < p.size(); ++i) EXPECT_NEAR(p.density[i], 1000.0, 1e-9);
 
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -352,9 +354,9 @@ TEST(MlsFilter, KeepsUniformAndLinearDensityEverywhereAndSmoothsNoise)
         p.mass[i] = p.density[i] * 0.01 * 0.01;
     }
     auto linear = p;
-    applyMlsFilter(linear, cells, kernel, false, scratch);
+    MlsFilter{}.apply(linear, cells, kernel, false, scratch);
     auto shepard = p;
-    applyShepardFilter(shepard, cells, kernel, false, scratch);
+    ShepardFilter{}.apply(shepard, cells, kernel, false, scratch);
     double mlsError = 0.0, shepardError = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         mlsError = std::max(mlsError, std::fabs(linear.density[i] - p.density[i]));
@@ -375,6 +377,6 @@ TEST(MlsFilter, KeepsUniformAndLinearDensityEverywhereAndSmoothsNoise)
         return std::sqrt(s / 64.0);
     };
     const double before = spread(noisy);
-    applyMlsFilter(noisy, cells, kernel, false, scratch);
+    MlsFilter{}.apply(noisy, cells, kernel, false, scratch);
     EXPECT_LT(spread(noisy), 0.6 * before);
 }

@@ -15,7 +15,8 @@ using namespace marea;
 namespace {
 
 // Radial integral of W over its support by composite Simpson with many panels.
-template <int Dim, class Kernel> double integral(const Kernel& k)
+template <int Dim, class Kernel>
+double integral(const Kernel& k)
 {
     const int panels = 20000;
     const double R = k.radius();
@@ -29,7 +30,8 @@ template <int Dim, class Kernel> double integral(const Kernel& k)
     return sum * step / 3.0;
 }
 
-template <int Dim> void checkEveryKernel(double h)
+template <int Dim>
+void checkEveryKernel(double h)
 {
     for (const auto& name : kernelNames()) {
         SCOPED_TRACE(name + " " + std::to_string(Dim) + "D");
@@ -123,7 +125,8 @@ TEST(Kernels, GradientOfLinearFieldOnLattice2D)
 // grid and on the branch points (q = 1, 2, 3 and R itself) and their neighbouring doubles.
 namespace {
 
-template <int Dim> void checkEvaluateMatches(double h)
+template <int Dim>
+void checkEvaluateMatches(double h)
 {
     for (const auto& name : kernelNames()) {
         SCOPED_TRACE(name + " " + std::to_string(Dim) + "D");
@@ -156,7 +159,8 @@ template <int Dim> void checkEvaluateMatches(double h)
 // The gradient's normalisation: the integral of r . grad W over the support is -Dim (by parts,
 // from the integral of W being 1), i.e. sum_j V_j (x_j - x_i) (x) grad_i W_ij -> the identity,
 // what makes the SPH gradient of a linear field exact in the continuum limit.
-template <int Dim, class Kernel> double gradientMoment(const Kernel& k)
+template <int Dim, class Kernel>
+double gradientMoment(const Kernel& k)
 {
     const int panels = 20000;
     const double R = k.radius();
@@ -171,7 +175,8 @@ template <int Dim, class Kernel> double gradientMoment(const Kernel& k)
     return sum * step / 3.0;
 }
 
-template <int Dim> void checkGradientNormalisationAndSmoothness(double h)
+template <int Dim>
+void checkGradientNormalisationAndSmoothness(double h)
 {
     for (const auto& name : kernelNames()) {
         SCOPED_TRACE(name + " " + std::to_string(Dim) + "D");

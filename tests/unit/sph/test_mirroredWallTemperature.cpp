@@ -6,7 +6,7 @@
 #include "neighbours/CellList.hpp"
 #include "sph/FluidRates.hpp"
 #include "sph/KernelRegistry.hpp"
-#include "sph/MirroredWallTemperature.hpp"
+#include "sph/energy/MirroredWallTemperature.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,7 +23,8 @@ constexpr int wallRows = 3;  // lattice wall rows at y = -(k - 1/2) dx, as genPa
 constexpr double Tw = 60.0;
 
 // Fluid over a lattice wall at Tw, the fluid at T(y).
-template <class Profile> ParticleSet<2> fluidOverWall(Profile T)
+template <class Profile>
+ParticleSet<2> fluidOverWall(Profile T)
 {
     ParticleSet<2> p;
     auto add = [&](double x, double y, double temperature) {
@@ -63,7 +64,7 @@ double interpolated(const ParticleSet<2>& p, const CellList<2>& cells, const Cub
     cells.forEachCandidate(x, [&](std::size_t j, const Vector<2>& shift) {
         const double W = kernel.value((x - (p.position[j] + shift)).norm());
         weight += W;
-        sum += W * (p.isFluid(j) ? p.temperature[j] : wallT[j - p.fluidCount]);
+        sum += W * (p.isFluid(j) ? p.temperature[j] : wallT[j]);
     });
     return sum / weight;
 }
@@ -76,18 +77,18 @@ TEST(MirroredWallTemperature, LinearProfileMeetsTheWallTemperatureOnTheSurface)
     const auto p = fluidOverWall([&](double y) { return Tw + G * y; });
     const auto cells = cellsOf(p);
     const CubicSpline<2> kernel(p.h);
-    const std::vector<std::uint8_t> conducts(p.wallCount(), 1);
-    std::vector<double> mirrored(p.wallCount());
+    const std::vector<std::uint8_t> conducts(p.size(), 1);
+    std::vector<double> mirrored(p.size());
     mirrorWallTemperatures(p, cells, kernel, conducts, mirrored);
-    const std::vector<double> fixed(p.wallCount(), Tw);
+    const std::vector<double> fixed(p.size(), Tw);
 
     // The first row mirrors about the Shepard centroid of the fluid it sees, 0.55 dx in front
     // of it where its mirror image is 0.5 dx: T~ = Tw - 0.55 G dx instead of Tw - 0.5 G dx.
     // The third row, 3 dx from the nearest fluid (beyond 2h = 2.67 dx), keeps Tw.
     for (int a = 0; a < columns; ++a) {
         const std::size_t first = p.fluidCount + static_cast<std::size_t>(a * wallRows);
-        EXPECT_NEAR(mirrored[first - p.fluidCount], Tw - 0.55 * G * dx, 0.01 * G * dx);
-        EXPECT_EQ(mirrored[first + 2 - p.fluidCount], Tw);
+        EXPECT_NEAR(mirrored[first], Tw - 0.55 * G * dx, 0.01 * G * dx);
+        EXPECT_EQ(mirrored[first + 2], Tw);
     }
 
     // On the surface, the interpolation of fluid and mirrored wall is Tw to within 0.06 G dx:
@@ -106,23 +107,23 @@ TEST(MirroredWallTemperature, FluidAtTheWallTemperatureLeavesItExactly)
 {
     const auto p = fluidOverWall([](double) { return Tw; });
     const auto cells = cellsOf(p);
-    std::vector<double> mirrored(p.wallCount(), 0.0);
-    mirrorWallTemperatures(p, cells, CubicSpline<2>(p.h), std::vector<std::uint8_t>(p.wallCount(), 1), mirrored);
-    for (const double T : mirrored) EXPECT_EQ(T, Tw);
+    std::vector<double> mirrored(p.size(), 0.0);
+    mirrorWallTemperatures(p, cells, CubicSpline<2>(p.h), std::vector<std::uint8_t>(p.size(), 1), mirrored);
+    for (std::size_t w = p.fluidCount; w < p.size(); ++w) EXPECT_EQ(mirrored[w], Tw);
 }
 
 TEST(MirroredWallTemperature, AdiabaticWallsAndLoneWallsKeepTheirTemperature)
 {
     auto p = fluidOverWall([](double) { return 20.0; });
     const auto cells = cellsOf(p);
-    std::vector<std::uint8_t> conducts(p.wallCount(), 0);
-    std::vector<double> mirrored(p.wallCount(), 0.0);
+    std::vector<std::uint8_t> conducts(p.size(), 0);
+    std::vector<double> mirrored(p.size(), 0.0);
     mirrorWallTemperatures(p, cells, CubicSpline<2>(p.h), conducts, mirrored);
-    for (const double T : mirrored) EXPECT_EQ(T, Tw); // adiabatic: never mirrored
-    conducts.assign(p.wallCount(), 1);
+    for (std::size_t w = p.fluidCount; w < p.size(); ++w) EXPECT_EQ(mirrored[w], Tw); // adiabatic: never mirrored
+    conducts.assign(p.size(), 1);
     mirrorWallTemperatures(p, cells, CubicSpline<2>(p.h), conducts, mirrored);
-    EXPECT_DOUBLE_EQ(mirrored[0], 2 * Tw - 20.0); // the first row sees only fluid at 20 C
-    EXPECT_EQ(mirrored[2], Tw);                   // the third none: Tw
+    EXPECT_DOUBLE_EQ(mirrored[p.fluidCount], 2 * Tw - 20.0); // the first row sees only fluid at 20 C
+    EXPECT_EQ(mirrored[p.fluidCount + 2], Tw);               // the third none: Tw
 }
 
 TEST(MirroredWallTemperature, ConductionSeesTheWallModelsTemperature)
@@ -131,22 +132,22 @@ TEST(MirroredWallTemperature, ConductionSeesTheWallModelsTemperature)
     // show 60 C and stays when they show 20 C, whatever their own temperature.
     const auto p = fluidOverWall([](double) { return 20.0; });
     const auto cells = cellsOf(p);
-    PairModel<2> model;
+    PairSetup<2> model;
     model.viscosity = {1e-3, 0.0, 0.0, 10.0, p.h, 0.01 * p.h * p.h};
     model.repulsiveWalls = false;
     model.wallContinuity = false;
     model.conduction = true;
     model.conductionScale = 1.0;
     WallFields<2> walls;
-    walls.viscousVelocity.assign(p.wallCount(), Vector<2>::Zero());
-    walls.conducts.assign(p.wallCount(), 1);
+    walls.viscousVelocity.assign(p.size(), Vector<2>::Zero());
+    walls.conducts.assign(p.size(), 1);
     RateFields<2> rates;
     rates.resize(p.size());
     const CubicSpline<2> kernel(p.h);
-    walls.conductionTemperature.assign(p.wallCount(), 20.0);
+    walls.conductionTemperature.assign(p.size(), 20.0);
     pairLoopTesting::ratesInto<NoViscosity>(p, cells, kernel, model, walls, rates);
     for (std::size_t i = 0; i < p.fluidCount; ++i) EXPECT_EQ(rates.temperatureRate[i], 0.0);
-    walls.conductionTemperature.assign(p.wallCount(), Tw);
+    walls.conductionTemperature.assign(p.size(), Tw);
     pairLoopTesting::ratesInto<NoViscosity>(p, cells, kernel, model, walls, rates);
     EXPECT_GT(rates.temperatureRate[0], 0.0); // column 0, the row next to the wall
 }

@@ -29,15 +29,18 @@ constexpr double roundOff = 1e-13; // of the scale of each sum, see above
 constexpr std::array<unsigned, 3> seeds{3, 17, 2024};
 
 // The fluid cube (side n) of a jittered lattice, and the same with two wall layers beside it.
-template <int Dim> int sideOf()
+template <int Dim>
+int sideOf()
 {
     return Dim == 2 ? 12 : 6;
 }
-template <int Dim> ParticleSet<Dim> fluidOnly(unsigned seed)
+template <int Dim>
+ParticleSet<Dim> fluidOnly(unsigned seed)
 {
     return particleSets::jitteredLattice<Dim>(sideOf<Dim>(), dx, 0.2, seed);
 }
-template <int Dim> ParticleSet<Dim> fluidAndWalls(unsigned seed)
+template <int Dim>
+ParticleSet<Dim> fluidAndWalls(unsigned seed)
 {
     auto p = fluidOnly<Dim>(seed);
     particleSets::addWallLayers(p, sideOf<Dim>(), 2, seed + 1000);
@@ -45,7 +48,8 @@ template <int Dim> ParticleSet<Dim> fluidAndWalls(unsigned seed)
 }
 
 // x × f, with 2-D vectors in the plane z = 0.
-template <int Dim> Vector<3> moment(const Vector<Dim>& x, const Vector<Dim>& f)
+template <int Dim>
+Vector<3> moment(const Vector<Dim>& x, const Vector<Dim>& f)
 {
     Vector<3> a = Vector<3>::Zero(), b = Vector<3>::Zero();
     a.template head<Dim>() = x;
@@ -58,7 +62,8 @@ template <int Dim> Vector<3> moment(const Vector<Dim>& x, const Vector<Dim>& f)
 // fluid shows it to a wall (floored at `floor`). The pair loop then gives each former wall
 // particle the pair terms it feels from the former fluid (plus those among the walls, which
 // cancel in a sum over them): the reaction, by the loop's own formulas.
-template <int Dim> ParticleSet<Dim> swapRoles(const ParticleSet<Dim>& p, double floor)
+template <int Dim>
+ParticleSet<Dim> swapRoles(const ParticleSet<Dim>& p, double floor)
 {
     ParticleSet<Dim> q;
     auto take = [&](std::size_t i, bool fluid) {
@@ -109,7 +114,8 @@ struct Balance {
 
 // sum_fluid m_i a_i + (the reaction on the walls) for one kernel, viscosity and seed, with the
 // pressure floor the run uses at walls (0) and, if asked, Monaghan's repulsive force.
-template <int Dim, class Visc> Balance wallMomentum(const std::string& kernelName, unsigned seed, bool repulsive)
+template <int Dim, class Visc>
+Balance wallMomentum(const std::string& kernelName, unsigned seed, bool repulsive)
 {
     const auto p = fluidAndWalls<Dim>(seed);
     Balance b;
@@ -145,7 +151,8 @@ template <int Dim, class Visc> Balance wallMomentum(const std::string& kernelNam
     return b;
 }
 
-template <int Dim> void checkWallMomentum(bool repulsive)
+template <int Dim>
+void checkWallMomentum(bool repulsive)
 {
     for (const auto& kernel : kernelNames())
         forEachViscosity([&](auto visc, const char* viscosity) {
@@ -181,7 +188,8 @@ TEST(PairConservation, WallForceWithRepulsionBalancedByReaction3D)
 // round-off bound (1e-7 to 1e-6 of the scale here), which shows the check can fail.
 namespace {
 
-template <int Dim, class Visc> Balance angularMomentum(const std::string& kernelName, unsigned seed)
+template <int Dim, class Visc>
+Balance angularMomentum(const std::string& kernelName, unsigned seed)
 {
     const auto p = fluidAndWalls<Dim>(seed);
     const Vector<Dim> centre = Vector<Dim>::Constant(0.5 * sideOf<Dim>() * dx);
@@ -210,7 +218,8 @@ template <int Dim, class Visc> Balance angularMomentum(const std::string& kernel
     return b;
 }
 
-template <int Dim> void checkAngularMomentum()
+template <int Dim>
+void checkAngularMomentum()
 {
     for (const auto& kernel : kernelNames())
         forEachViscosity([&](auto visc, const char* viscosity) {

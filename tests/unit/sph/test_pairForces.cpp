@@ -7,7 +7,7 @@
 #include "sph/EquationOfState.hpp"
 #include "sph/FluidRates.hpp"
 #include "sph/KernelRegistry.hpp"
-#include "sph/ShepardFilter.hpp"
+#include "sph/density/ShepardFilter.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,7 +20,8 @@ namespace {
 
 using particleSets::randomFluid;
 
-template <int Dim, class Visc> void checkMomentum(const std::string& kernelName)
+template <int Dim, class Visc>
+void checkMomentum(const std::string& kernelName)
 {
     auto p = randomFluid<Dim>(Dim == 2 ? 400 : 1000, 0.01, 7);
     std::visit(
@@ -28,7 +29,7 @@ template <int Dim, class Visc> void checkMomentum(const std::string& kernelName)
             const Vector<Dim> lower = Vector<Dim>::Constant(-0.1), upper = Vector<Dim>::Constant(0.5);
             CellList<Dim> cells(lower, upper, kernel.radius());
             ASSERT_FALSE(cells.build(p.position));
-            PairModel<Dim> model;
+            PairSetup<Dim> model;
             model.viscosity = {1.0e-3, 0.1, 0.2, 20.0, p.h, 0.01 * p.h * p.h};
             model.xsphEpsilon = 0.5;
             model.gravity = Vector<Dim>::Zero();
@@ -72,7 +73,7 @@ TEST(PairForces, UniformStateAtRestHasNoInteriorForce)
     const CubicSpline<2> kernel(p.h);
     CellList<2> cells(Vector<2>(0, 0), Vector<2>(0.2, 0.2), kernel.radius());
     ASSERT_FALSE(cells.build(p.position));
-    PairModel<2> model;
+    PairSetup<2> model;
     const auto rates = pairLoopTesting::ratesOf<NoViscosity>(p, cells, kernel, model);
     const std::size_t centre = 10 * 20 + 10;
     EXPECT_LT(rates.acceleration[centre].norm(), 1e-10);
@@ -80,7 +81,7 @@ TEST(PairForces, UniformStateAtRestHasNoInteriorForce)
 
     // Shepard leaves a uniform density unchanged in the interior.
     std::vector<double> scratch;
-    applyShepardFilter(p, cells, kernel, false, scratch);
+    ShepardFilter{}.apply(p, cells, kernel, false, scratch);
     EXPECT_NEAR(p.density[centre], 1000.0, 1e-9);
 }
 
@@ -107,6 +108,6 @@ TEST(ShepardFilter, ReducesRandomNoise)
     CellList<2> cells(Vector<2>(0, 0), Vector<2>(0.3, 0.3), kernel.radius());
     ASSERT_FALSE(cells.build(p.position));
     std::vector<double> scratch;
-    applyShepardFilter(p, cells, kernel, false, scratch);
+    ShepardFilter{}.apply(p, cells, kernel, false, scratch);
     EXPECT_LT(spread(), 0.5 * before);
 }

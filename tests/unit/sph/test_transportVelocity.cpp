@@ -7,7 +7,7 @@
 #include "neighbours/CellList.hpp"
 #include "sph/FluidRates.hpp"
 #include "sph/KernelRegistry.hpp"
-#include "sph/SummationDensity.hpp"
+#include "sph/density/SummationDensity.hpp"
 #include "time/PredictorCorrector.hpp"
 
 #include <gtest/gtest.h>
@@ -23,9 +23,9 @@ constexpr double backgroundPressure = 1.0e4; // Pa: rho0 c0^2 for c0 = 3.2 m/s
 constexpr double dx = 0.01;
 constexpr int side = 16; // particles along each axis of the lattices
 
-PairModel<2> transportModel()
+PairSetup<2> transportModel()
 {
-    PairModel<2> m;
+    PairSetup<2> m;
     m.wallsInSums = false;
     m.repulsiveWalls = false;
     m.backgroundPressure = backgroundPressure;
@@ -41,7 +41,7 @@ CellList<2> periodicCells(double radius)
 
 // Density by summation, then the rates, as a run evaluates them.
 template <int Dim, class Visc = NoViscosity, class Kernel>
-RateFields<Dim> ratesOf(ParticleSet<Dim>& p, CellList<Dim>& cells, const Kernel& kernel, const PairModel<Dim>& model,
+RateFields<Dim> ratesOf(ParticleSet<Dim>& p, CellList<Dim>& cells, const Kernel& kernel, const PairSetup<Dim>& model,
                         bool summation = true)
 {
     for (std::size_t i = 0; i < p.size(); ++i) cells.wrap(p.position[i]);
@@ -52,7 +52,8 @@ RateFields<Dim> ratesOf(ParticleSet<Dim>& p, CellList<Dim>& cells, const Kernel&
 
 // One pair's background-pressure term at distance dx on the lattice: the scale round-off is
 // measured against.
-template <class Kernel> double pairScale(const Kernel& kernel, const ParticleSet<2>& p)
+template <class Kernel>
+double pairScale(const Kernel& kernel, const ParticleSet<2>& p)
 {
     const double V = p.mass[0] / p.density[0];
     return backgroundPressure / p.mass[0] * 2.0 * V * V * std::fabs(kernel.derivative(dx));
@@ -153,7 +154,8 @@ TEST(TransportVelocity, RelaxesADisorderedLattice)
 namespace {
 
 // Sum over particles of m_i a_i against the sum of |m_i a_i|.
-template <int Dim> void expectZeroTotal(const ParticleSet<Dim>& p, const std::vector<Vector<Dim>>& a, const char* what)
+template <int Dim>
+void expectZeroTotal(const ParticleSet<Dim>& p, const std::vector<Vector<Dim>>& a, const char* what)
 {
     Vector<Dim> total = Vector<Dim>::Zero();
     double scale = 0.0;
@@ -167,7 +169,8 @@ template <int Dim> void expectZeroTotal(const ParticleSet<Dim>& p, const std::ve
 
 // A random cloud with random v~ - v; no pressure and no viscosity, so the acceleration is the
 // A term alone; then everything on at once.
-template <int Dim> void checkTransportMomentum(const std::string& kernelName)
+template <int Dim>
+void checkTransportMomentum(const std::string& kernelName)
 {
     auto p = particleSets::randomFluid<Dim>(Dim == 2 ? 400 : 1000, dx, 5);
     std::mt19937 rng(17);
@@ -181,7 +184,7 @@ template <int Dim> void checkTransportMomentum(const std::string& kernelName)
     std::visit(
         [&](const auto& kernel) {
             CellList<Dim> cells(Vector<Dim>::Constant(-0.1), Vector<Dim>::Constant(0.5), kernel.radius());
-            PairModel<Dim> model;
+            PairSetup<Dim> model;
             model.backgroundPressure = backgroundPressure;
             model.wallPressureFloor = -backgroundPressure;
             model.viscosity = {1.0e-3, 0.1, 0.2, 20.0, p.h, 0.01 * p.h * p.h};
