@@ -1,5 +1,10 @@
-"""Post-processing shared by the tutorials' plot scripts: the spacing and the written times of a case, and the
-row-averaged velocity profiles of the channel flows against their series solutions.
+"""Post-processing shared by the tutorials' plot scripts: the case's dictionaries, the written
+times of a case, and the row-averaged velocity profiles of the channel flows against their series
+solutions.
+
+The plot scripts take every value they compare with (sizes, properties, wall temperatures, the
+end time) from the case's own dictionaries through read_dictionary, so that a case edited by its
+user is compared with the solution of the edited case, not with the tutorial's.
 
 The scripts find this module through MAREA_PROJECT_DIR (set by etc/bashrc), or from their place
 in the repository (tutorials/<case>/../../etc/python)."""
@@ -8,15 +13,142 @@ import os
 
 import numpy as np
 
+_MISSING = object()
+
+
+class Dictionary(dict):
+    """A case dictionary (a YAML mapping) that remembers its file, so that a missing or malformed
+    entry is reported as 'file: key: what is wrong'. Keys of sub-dictionaries are joined by '/',
+    as in wcsph's -set: d.number("regions/water/radius")."""
+
+    def __init__(self, data, path):
+        super().__init__(data)
+        self.path = path
+
+    def fail(self, key, problem):
+        raise SystemExit(f"{self.path}: '{key}': {problem}")
+
+    def entry(self, key, default=_MISSING):
+        value = self
+        for part in key.split("/"):
+            if not isinstance(value, dict) or part not in value:
+                if default is not _MISSING:
+                    return default
+                self.fail(key, "missing; the plot compares with the case, so it needs this entry")
+            value = value[part]
+        return value
+
+    def number(self, key, default=_MISSING):
+        value = self.entry(key, default)
+        try:
+            return float(value)
+        except (TypeError, ValueError):
+            self.fail(key, f"expected a number, got {value!r}")
+
+    def vector(self, key, default=_MISSING):
+        value = self.entry(key, default)
+        try:
+            return vector(value)
+        except ValueError as error:
+            self.fail(key, str(error))
+
+
+def read_dictionary(path):
+    """The YAML dictionary at path (system/particleDict, constant/g, 0/U, ...) as a Dictionary.
+    Numbers stay as YAML gives them: YAML 1.1 reads 1e-3 (no dot) as a string, so take numbers
+    with Dictionary.number and vectors with Dictionary.vector."""
+    try:
+        import yaml
+    except ImportError:
+        raise SystemExit("reading the case's dictionaries needs PyYAML: install python3-yaml")
+    try:
+        with open(path) as f:
+            data = yaml.safe_load(f)
+    except OSError as error:
+        raise SystemExit(f"cannot read {path}: {error.strerror}")
+    except yaml.YAMLError as error:
+        raise SystemExit(f"{path}: not valid YAML: {error}")
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        raise SystemExit(f"{path}: expected a dictionary of 'key: value' entries")
+    return Dictionary(data, path)
+
+
+def case_dictionary(case, name):
+    """read_dictionary of <case>/<name>, e.g. case_dictionary(case, "system/particleDict")."""
+    return read_dictionary(os.path.join(case, name))
+
+
+def vector(value):
+    """A vector entry as a numpy array, written either way the dictionaries allow: OpenFOAM's
+    '(0 -9.81)' (which YAML reads as a string) or a YAML list [0, -9.81]. Raises ValueError."""
+    if isinstance(value, str):
+        text = value.strip()
+        if not (text.startswith("(") and text.endswith(")")):
+            raise ValueError(f"expected a vector such as (0 -9.81) or [0, -9.81], got {value!r}")
+        parts = text[1:-1].split()
+    elif isinstance(value, (list, tuple)):
+        parts = list(value)
+    else:
+        raise ValueError(f"expected a vector such as (0 -9.81) or [0, -9.81], got {value!r}")
+    try:
+        return np.array([float(p) for p in parts])
+    except (TypeError, ValueError):
+        raise ValueError(f"expected numbers in the vector, got {value!r}")
+
+
+def field_value(dictionary, key):
+    """The value of an initial-field entry of 0/U, 0/T, 0/p ('uniform (2.5e-5 0)', 'uniform 60',
+    or the mapping {uniform: ...}): a float or a numpy vector. Other forms (expression,
+    hydrostatic, adiabatic) are returned as None: they have no single value."""
+    value = dictionary.entry(key)
+    if isinstance(value, dict):
+        value = value.get("uniform")
+        if value is None:
+            return None
+    elif isinstance(value, str):
+        word, _, rest = value.strip().partition(" ")
+        if word != "uniform":
+            return None
+        value = rest.strip()
+    else:
+        dictionary.fail(key, f"expected 'uniform <value>', got {value!r}")
+    if isinstance(value, (list, tuple)) or (isinstance(value, str) and value.startswith("(")):
+        try:
+            return vector(value)
+        except ValueError as error:
+            dictionary.fail(key, str(error))
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        dictionary.fail(key, f"expected 'uniform <number>' or 'uniform (<vector>)', got {value!r}")
+
+
+def kinematic_viscosity(case):
+    """nu of constant/physicalProperties, m^2/s: nu, or mu / rho0 (as wcsph reads it)."""
+    p = case_dictionary(case, "constant/physicalProperties")
+    if "mu" in p:
+        return p.number("mu") / p.number("rho0")
+    return p.number("nu", 0.0)
+
 
 def case_dx(case):
-    """dx of the case's system/particleDict (its plain 'dx: value' line)."""
-    with open(os.path.join(case, "system", "particleDict")) as f:
-        for line in f:
-            key, _, value = line.partition("#")[0].partition(":")
-            if key.strip() == "dx":
-                return float(value)
-    raise SystemExit(f"no dx in {case}/system/particleDict")
+    """dx of the case's system/particleDict."""
+    return case_dictionary(case, "system/particleDict").number("dx")
+
+
+def region_box(case, region):
+    """(min, max) of a box region of system/particleDict, numpy vectors."""
+    d = case_dictionary(case, "system/particleDict")
+    if d.entry(f"regions/{region}/shape", None) != "box":
+        d.fail(f"regions/{region}/shape", "the plot expects a box")
+    return d.vector(f"regions/{region}/min"), d.vector(f"regions/{region}/max")
+
+
+def end_time(case):
+    """endTime of system/controlDict, s."""
+    return case_dictionary(case, "system/controlDict").number("endTime")
 
 
 def read_vtp(path):
@@ -55,7 +187,7 @@ def state_at(case, t):
     return os.path.join(case, match[0], "state.h5")
 
 
-def row_profile(path, rho0=1000.0):
+def row_profile(path, rho0):
     """(row heights y, mean x velocity of each lattice row, largest |rho/rho0 - 1|) of a state.h5:
     in a channel flow along x the particles stay on their rows."""
     import h5py
@@ -74,9 +206,10 @@ def row_profile(path, rho0=1000.0):
 
 def channel_errors(case, exact, scale, times):
     """[(t, rms error / scale, max |rho/rho0 - 1|, y, u marea, u exact)] at the given times."""
+    rho0 = case_dictionary(case, "constant/physicalProperties").number("rho0")
     out = []
     for t in times:
-        y, u, drho = row_profile(state_at(case, t))
+        y, u, drho = row_profile(state_at(case, t), rho0)
         ue = exact(y, t)
         out.append((t, math.sqrt(np.mean((u - ue) ** 2)) / scale, drho, y, u, ue))
     return out

@@ -8,6 +8,7 @@ Exact solution (Monaghan 1994, "Simulating free surface flows with SPH", J. Comp
 velocity field u = -A x, v = A y stays an ellipse of semi-axes a (along x) and b = R^2 / a with
     da/dt = -A a,    dA/dt = A^2 (a^4 - R^4) / (a^4 + R^4).
 The seed's start u0 = 10 x, v0 = -10 y is A0 = -10 1/s: a grows, the major axis lies along x.
+R and A0 are read from the case (system/particleDict, 0/U).
 It is integrated here with RK4 (step 1e-6 s; a(0.076 s) = 1.944517, which matches an
 independent RK4 integration of the same ODE with A0 = +10 and the axes swapped).
 
@@ -30,21 +31,48 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
                                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
-from mareaPost import case_dx, read_vtp, time_directories  # noqa: E402
-
-R = 1.0          # m, radius of the patch
-A0 = -10.0       # 1/s: u = -A x, v = A y; the seed's u0 = 10 x, v0 = -10 y
-END_TIME = 0.076  # s, the tutorial's end time (A0 t = 0.76 as PySPH's drop)
+from mareaPost import case_dictionary, case_dx, read_vtp, time_directories  # noqa: E402
 
 
-def exact_a(times, a0=R, strain0=A0, step=1e-6):
-    """Exact semi-axis a along x at the given times (sorted or not), by RK4 of Monaghan's ODE."""
+def _evaluate(formula, x, y, where):
+    """A muParser formula of 0/U at (x, y) (only + - * / ^ and numbers are expected here)."""
+    text = formula.replace("^", "**")
+    if any(c not in "0123456789.eE+-*/() xyz" for c in text):
+        raise SystemExit(f"{where}: the plot reads u = -A x, v = A y from a linear formula, got {formula!r}")
+    return float(eval(text, {"__builtins__": {}}, {"x": x, "y": y, "z": 0.0}))
+
+
+class Patch:
+    """The case's patch, from its dictionaries: the radius R (the circle region 'patch' of
+    system/particleDict) and the start's strain rate A0 (0/U: u = -A0 x, v = A0 y)."""
+
+    def __init__(self, case):
+        self.R = case_dictionary(case, "system/particleDict").number("regions/patch/radius")
+        where = os.path.join(case, "0", "U") + ": internalField"
+        field = case_dictionary(case, "0/U").entry("internalField")
+        word, _, rest = str(field).partition(" ")
+        formulas = [f.strip() for f in rest.split(",")]
+        if word != "expression" or len(formulas) != 2:
+            raise SystemExit(f"{where}: expected 'expression <u>, <v>', got {field!r}")
+        dudx = _evaluate(formulas[0], 1.0, 0.0, where) - _evaluate(formulas[0], 0.0, 0.0, where)
+        dvdy = _evaluate(formulas[1], 0.0, 1.0, where) - _evaluate(formulas[1], 0.0, 0.0, where)
+        if abs(dudx + dvdy) > 1e-12 * abs(dudx):
+            raise SystemExit(f"{where}: the exact ellipse needs du/dx = -dv/dy, got {dudx:g} and {dvdy:g}")
+        self.A0 = -dudx
+
+    def exact_a(self, times, step=1e-6):
+        return exact_a(times, self.R, self.A0, step)
+
+
+def exact_a(times, R, strain0, step=1e-6):
+    """Exact semi-axis a along x at the given times (sorted or not), by RK4 of Monaghan's ODE,
+    for a patch of radius R starting with u = -strain0 x, v = strain0 y."""
     def rhs(state):
         a, strain = state
         return np.array([-strain * a, strain * strain * (a**4 - R**4) / (a**4 + R**4)])
 
     result = {}
-    state, t = np.array([a0, strain0]), 0.0
+    state, t = np.array([R, strain0]), 0.0
     for target in sorted(set(float(x) for x in times)):
         while t < target - 1e-15:
             h = min(step, target - t)
@@ -85,6 +113,7 @@ def case_semi_axes(case):
         data = np.loadtxt(table, comments="#", ndmin=2)
         return data[:, 0], data[:, 1], data[:, 2], "ellipse function object"
     dx = case_dx(case)
+    R = Patch(case).R
     times, a, b = [0.0], [R], [R]
     for t, name in time_directories(case):
         points, _ = read_vtp(os.path.join(case, name, "fluid.vtp"))
@@ -107,6 +136,8 @@ def main(formulations):
         results[case] = (t, a, b)
         print(f"{case}: semi-axes from the {source}, {len(t)} times to t = {t[-1]:g} s")
 
+    patch = Patch(cases[0])
+    R, exact_a = patch.R, patch.exact_a
     times = results[cases[0]][0]
     exact = exact_a(times)
     os.makedirs("postProcessing/semiAxes", exist_ok=True)

@@ -16,6 +16,7 @@ at t = 0. The velocity solves du/dt = nu d2u/dy2, u(0) = 0, u(L) = V, whose seri
 marea's profile at a time is the x velocity of the fluid particles averaged over each lattice
 row (the particles stay on their rows: the flow is along x). The error at a time is the
 root-mean-square difference from the series over the rows, relative to the plate speed V.
+L, nu and V are read from the case's dictionaries.
 
 Writes postProcessing/profiles/profiles.dat (y, then marea and the series at each time) and
 couette.png.
@@ -28,31 +29,45 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
                                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
-from mareaPost import channel_errors, report_channel  # noqa: E402
+from mareaPost import case_dictionary, channel_errors, field_value, kinematic_viscosity, region_box, report_channel  # noqa: E402
 
-L = 1e-3      # m, the gap (system/particleDict)
-NU = 1e-6     # m^2/s (constant/physicalProperties)
-V = 2.5e-5    # m/s, the top plate's speed (0/U)
-PEAK = V
 TIMES = [0.0225, 0.1125, 0.225, 1.0]       # s, Morris's figure 3 (1 s: steady)
 
 
-def exact(y, t, terms=2000):
-    u = V * y / L
-    for n in range(1, terms + 1):
-        u += 2 * V / (n * math.pi) * (-1) ** n * np.sin(n * math.pi * y / L) \
-            * math.exp(-n**2 * math.pi**2 * NU * t / L**2)
-    return u
+class Channel:
+    """The flow of a case, from its dictionaries: the gap L (the height of the fluid region
+    'water' of system/particleDict), nu (constant/physicalProperties) and the plate speed V (the
+    x component of the wall region 'plate' in 0/U)."""
+
+    def __init__(self, case):
+        low, high = region_box(case, "water")
+        if low[1] != 0:
+            raise SystemExit(f"{case}/system/particleDict: the series puts the bottom plate at y = 0, "
+                             f"the region 'water' starts at y = {low[1]:g}")
+        self.L = high[1]
+        self.nu = kinematic_viscosity(case)
+        self.V = field_value(case_dictionary(case, "0/U"), "regions/plate")[0]
+        self.peak = self.V
+
+    def exact(self, y, t, terms=2000):
+        L, nu, V = self.L, self.nu, self.V
+        u = V * y / L
+        for n in range(1, terms + 1):
+            u += 2 * V / (n * math.pi) * (-1) ** n * np.sin(n * math.pi * y / L) \
+                * math.exp(-n**2 * math.pi**2 * nu * t / L**2)
+        return u
 
 
 def errors(case, times=TIMES):
-    """[(t, L2 error / PEAK, max |rho/rho0 - 1|, y, u marea, u series)] at the given times."""
-    return channel_errors(case, exact, PEAK, times)
+    """[(t, L2 error / plate speed, max |rho/rho0 - 1|, y, u marea, u series)] at the given times."""
+    c = Channel(case)
+    return channel_errors(case, c.exact, c.peak, times)
 
 
 def main():
     case = sys.argv[1] if len(sys.argv) > 1 else "."
-    report_channel(case, "couette", "Couette", exact, PEAK, "plate speed", "u / V", L, TIMES, "upper left")
+    c = Channel(case)
+    report_channel(case, "couette", "Couette", c.exact, c.peak, "plate speed", "u / V", c.L, TIMES, "upper left")
 
 
 if __name__ == "__main__":

@@ -5,8 +5,8 @@
 - damBreak_velocity.png: the particles coloured by the x component of the velocity at
   t = 0.4, 0.8, 1.6 and 3.2 s (the seed's figure 6);
 - damBreak_pressure.png: the same times coloured by pressure (the seed's figure 7);
-- damBreak_front.png: the surge front (furthest fluid along the floor, lower than 0.1 m) against
-  time, until it reaches the right wall at x = 4 m (comes within dx of it); the data in postProcessing/front/0/front.dat
+- damBreak_front.png: the surge front (furthest fluid along the floor, lower than the maxHeight of the front function object) against
+  time, until it reaches the right wall (comes within dx of it); the data in postProcessing/front/0/front.dat
   when the surgeFront function object of system/controlDict wrote it, otherwise computed here
   from every written time (<time>/fluid.vtp) into postProcessing/frontFromWrites/front.dat.
   The fluid's edge is the last particle centre plus dx/2.
@@ -18,11 +18,19 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
                                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
-from mareaPost import case_dx, read_vtp, time_directories  # noqa: E402
+from mareaPost import case_dictionary, case_dx, read_vtp, region_box, time_directories  # noqa: E402
 
 TIMES = [0.4, 0.8, 1.6, 3.2]   # s, the snapshots
-TANK = (4.0, 4.0)              # m, system/particleDict
-MAX_HEIGHT = 0.1               # m, as the surgeFront entry of system/controlDict
+
+
+def tank(case):
+    """The upper corner of the tank (the wall region 'tank' of system/particleDict), m."""
+    return region_box(case, "tank")[1]
+
+
+def max_height(case):
+    """maxHeight of the surge front (the function object 'front' of system/controlDict), m."""
+    return case_dictionary(case, "system/controlDict").number("functions/front/maxHeight")
 
 
 
@@ -34,9 +42,10 @@ def surge_front(case):
         data = np.loadtxt(table, comments="#", ndmin=2)
         return data[:, 0], data[:, 1], "surgeFront function object"
     t, front = [], []
+    height_limit = max_height(case)
     for time, name in time_directories(case):
         points, _ = read_vtp(os.path.join(case, name, "fluid.vtp"))
-        low = points[:, 1] < MAX_HEIGHT
+        low = points[:, 1] < height_limit
         t.append(time)
         front.append(points[low, 0].max() if low.any() else np.nan)
     t, front = np.array(t), np.array(front)
@@ -44,7 +53,7 @@ def surge_front(case):
     np.savetxt(os.path.join(case, "postProcessing", "frontFromWrites", "front.dat"),
                np.c_[t, front], fmt="%.6g",
                header="surge front from the written times: furthest fluid particle lower than "
-                      f"{MAX_HEIGHT} m\ntime front")
+                      f"{height_limit} m\ntime front")
     return t, front, "written times"
 
 
@@ -53,6 +62,7 @@ def snapshots(case, field, component, label, filename, cmap):
     available = time_directories(case)
     if not available:
         raise SystemExit(f"{case}: no written time: run ./Allrun first")
+    corner = tank(case)
     fig, axes = plt.subplots(2, 2, figsize=(10, 9), sharex=True, sharey=True)
     for ax, wanted in zip(axes.flat, TIMES):
         t, name = min(available, key=lambda tn: abs(tn[0] - wanted))
@@ -65,8 +75,8 @@ def snapshots(case, field, component, label, filename, cmap):
             ax.plot(walls[:, 0], walls[:, 1], "k.", ms=1)
         ax.set_title(f"t = {t:g} s")
         ax.set_aspect("equal")
-        ax.set_xlim(-0.1, TANK[0] + 0.1)
-        ax.set_ylim(-0.1, TANK[1] + 0.1)
+        ax.set_xlim(-0.1, corner[0] + 0.1)
+        ax.set_ylim(-0.1, corner[1] + 0.1)
         fig.colorbar(sc, ax=ax, label=label, shrink=0.8)
     for ax in axes[-1]:
         ax.set_xlabel("x (m)")
@@ -82,13 +92,14 @@ def snapshots(case, field, component, label, filename, cmap):
 def main(case):
     t, front, source = surge_front(case)
     dx = case_dx(case)
+    corner = tank(case)
     edge = front + 0.5 * dx
     # The seed's walls hold the fluid a fraction of dx off them: the front has reached the
     # right wall when its edge is within dx of it.
-    reach = np.nonzero(edge >= TANK[0] - dx)[0]
+    reach = np.nonzero(edge >= corner[0] - dx)[0]
     arrival = t[reach[0]] if len(reach) else None
     print(f"surge front from the {source}: "
-          + (f"reaches the right wall (x = {TANK[0]:g} m) at t = {arrival:.3f} s" if arrival is not None
+          + (f"reaches the right wall (x = {corner[0]:g} m) at t = {arrival:.3f} s" if arrival is not None
              else f"at x = {edge[-1]:.3f} m at t = {t[-1]:g} s"))
     for wanted in (0.2, 0.4, 0.6):
         if t[-1] >= wanted:
@@ -105,7 +116,7 @@ def main(case):
     fig, ax = plt.subplots(figsize=(7, 4.5))
     until = t <= (arrival if arrival is not None else t[-1])
     ax.plot(t[until], edge[until], "b.-", label="marea: surge front (last particle + dx/2)")
-    ax.axhline(TANK[0], color="k", lw=0.8, ls="--", label="right wall")
+    ax.axhline(corner[0], color="k", lw=0.8, ls="--", label="right wall")
     ax.set_xlabel("t (s)")
     ax.set_ylabel("front position x (m)")
     ax.set_title("Dam break (seed 5.3): surge front along the floor")

@@ -29,12 +29,26 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
                                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
-from mareaPost import case_dx, read_vtp, time_directories  # noqa: E402
+from mareaPost import case_dictionary, case_dx, read_vtp, region_box, time_directories  # noqa: E402
 
-G = 9.81          # m/s^2
-A = 1.0           # m, width and height of the column (system/particleDict)
-MAX_HEIGHT = 0.1  # m, only fluid lower than this counts for the front
-BAND = 0.05       # m, width of the band at the left wall where H is taken
+
+class Column:
+    """The case's values, from its dictionaries: |g| (constant/g), the column's width and height
+    a (the square fluid region 'water' of system/particleDict, from the origin), and the front's
+    height limit and the height's band at the left wall (the function objects 'front' and
+    'height' of system/controlDict), used when the time directories are measured here."""
+
+    def __init__(self, case):
+        self.g = float(np.linalg.norm(case_dictionary(case, "constant/g").vector("value")))
+        low, high = region_box(case, "water")
+        if low[0] != 0 or low[1] != 0 or high[0] != high[1]:
+            raise SystemExit(f"{case}/system/particleDict: the experiment is a square column from (0 0), "
+                             f"the region 'water' is {low} .. {high}")
+        self.a = high[0]
+        control = case_dictionary(case, "system/controlDict")
+        self.max_height = control.number("functions/front/maxHeight")
+        self.band = control.vector("functions/height/band/max")[0]
+
 
 # Seed Table 1, experiment (Martin & Moyce 1952): (Time, H/a, Z/a).
 EXPERIMENT = [(0.71, 0.90, 1.33), (1.39, 0.76, 2.25)]
@@ -43,10 +57,10 @@ MISPRINTED_ROW = (2.1, 0.57, 3.22)   # printed at Time 3.20 in the seed: see abo
 
 
 
-def front_and_height(points):
+def front_and_height(points, column):
     """Furthest particle centre along the floor and highest in the band at the left wall."""
-    low = points[:, 1] < MAX_HEIGHT
-    band = points[:, 0] < BAND
+    low = points[:, 1] < column.max_height
+    band = points[:, 0] < column.band
     front = points[low, 0].max() if low.any() else math.nan
     height = points[band, 1].max() if band.any() else math.nan
     return front, height
@@ -60,6 +74,7 @@ def read_table(path):
 def collapse(case):
     """(t, Z, H) in metres, fluid edges (particle centre + dx/2)."""
     dx = case_dx(case)
+    column = Column(case)
     front_file = os.path.join(case, "postProcessing", "front", "0", "front.dat")
     height_file = os.path.join(case, "postProcessing", "height", "0", "height.dat")
     if os.path.isfile(front_file) and os.path.isfile(height_file):
@@ -70,7 +85,7 @@ def collapse(case):
     else:
         t, z, h = [], [], []
         for time, name in time_directories(case):
-            zi, hi = front_and_height(read_vtp(os.path.join(case, name, "fluid.vtp"))[0])
+            zi, hi = front_and_height(read_vtp(os.path.join(case, name, "fluid.vtp"))[0], column)
             t.append(time)
             z.append(zi)
             h.append(hi)
@@ -81,13 +96,15 @@ def collapse(case):
     z = z + 0.5 * dx
     h = h + 0.5 * dx
     if t[0] > 0:  # the start: the column, Z = H = a
-        t, z, h = np.r_[0.0, t], np.r_[A, z], np.r_[A, h]
+        t, z, h = np.r_[0.0, t], np.r_[column.a, z], np.r_[column.a, h]
     return t, z, h, source
 
 
-def errors(t, z, h):
+def errors(case, t, z, h):
     """[(Time, H/a, H_exp, error H, Z/a, Z_exp, error Z)] at the experiment's rows."""
-    T = t * math.sqrt(G / A)
+    column = Column(case)
+    A = column.a
+    T = t * math.sqrt(column.g / A)
     rows = []
     for time, h_exp, z_exp in EXPERIMENT:
         if time > T[-1] + 1e-9:
@@ -100,7 +117,9 @@ def errors(t, z, h):
 
 def main(case):
     t, z, h, source = collapse(case)
-    T = t * math.sqrt(G / A)
+    column = Column(case)
+    A = column.a
+    T = t * math.sqrt(column.g / A)
     os.makedirs(os.path.join(case, "postProcessing", "collapse"), exist_ok=True)
     with open(os.path.join(case, "postProcessing", "collapse", "collapse.dat"), "w") as out:
         out.write("# Dam collapse (seed 5.3.1), a = %g m: Time = t sqrt(g/a), front Z/a, column H/a\n" % A)
@@ -111,7 +130,7 @@ def main(case):
     print(f"Z and H from the {source}, {len(t)} times to Time = {T[-1]:.3f}; "
           "wrote postProcessing/collapse/collapse.dat")
     print(f"{'Time':>5s} {'H/a':>6s} {'exp':>5s} {'error':>7s}   {'Z/a':>6s} {'exp':>5s} {'error':>7s}")
-    for time, hi, he, eh, zi, ze, ez in errors(t, z, h):
+    for time, hi, he, eh, zi, ze, ez in errors(case, t, z, h):
         print(f"{time:5.2f} {hi:6.3f} {he:5.2f} {100 * eh:+6.1f}%   {zi:6.3f} {ze:5.2f} {100 * ez:+6.1f}%")
     time, h_exp, z_exp = MISPRINTED_ROW
     if T[-1] >= time:

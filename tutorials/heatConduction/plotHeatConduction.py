@@ -35,30 +35,41 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
                                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
-from mareaPost import case_dx, time_directories  # noqa: E402
+from mareaPost import case_dictionary, case_dx, field_value, region_box, time_directories  # noqa: E402
 
-L = 1e-3                          # m, the cavity's side (system/particleDict)
-RHO0, CV, K = 1000.0, 4181.3, 0.58  # constant/physicalProperties
-ALPHA = K / (RHO0 * CV)           # 1.387e-7 m^2/s
-T0, TW = 20.0, 60.0               # C, water and walls (0/T)
 TIMES = [0.1, 0.3, 0.6, 1.0]      # s, compared
 WALL = "surface"                  # "surface": isothermal at x, y = 0, L; "rows": at the first wall row
 SIDE = {"surface": "side L (isothermal at the wall surface)", "rows": "side L + dx (isothermal at the first wall rows)"}
 
 
-def exact(x, y, t, dx=0.0, terms=400):
-    """The series at (x, y, t), its isothermal sides dx/2 outside the wall surface."""
-    LT = L + dx
-    x = np.asarray(x, dtype=float) + dx / 2
-    y = np.asarray(y, dtype=float) + dx / 2
-    k = np.arange(1, terms, 2)
-    sx = np.sin(np.multiply.outer(x, k) * math.pi / LT) / k   # (..., m)
-    sy = np.sin(np.multiply.outer(y, k) * math.pi / LT) / k   # (..., n)
-    decay = np.exp(-ALPHA * math.pi**2 * np.add.outer(k**2, k**2) * t / LT**2)  # (m, n)
-    s = np.einsum("...m,mn,...n->...", sx, decay, sy)
-    return TW + (T0 - TW) * 16 / math.pi**2 * s
+class Cavity:
+    """The problem of a case, from its dictionaries: the side L (the square fluid region 'water'
+    of system/particleDict, from the origin), alpha = k/(rho0 Cv) (constant/physicalProperties),
+    the water's start T0 (internalField of 0/T) and the walls' Tw (region 'walls' of 0/T)."""
 
+    def __init__(self, case):
+        low, high = region_box(case, "water")
+        if low[0] != 0 or low[1] != 0 or high[0] != high[1]:
+            raise SystemExit(f"{case}/system/particleDict: the series is for a square from (0 0), "
+                             f"the region 'water' is {low} .. {high}")
+        self.L = high[0]
+        p = case_dictionary(case, "constant/physicalProperties")
+        self.alpha = p.number("k") / (p.number("rho0") * p.number("Cv"))
+        T = case_dictionary(case, "0/T")
+        self.T0 = field_value(T, "internalField")
+        self.Tw = field_value(T, "regions/walls")
 
+    def exact(self, x, y, t, dx=0.0, terms=400):
+        """The series at (x, y, t), its isothermal sides dx/2 outside the wall surface."""
+        LT = self.L + dx
+        x = np.asarray(x, dtype=float) + dx / 2
+        y = np.asarray(y, dtype=float) + dx / 2
+        k = np.arange(1, terms, 2)
+        sx = np.sin(np.multiply.outer(x, k) * math.pi / LT) / k   # (..., m)
+        sy = np.sin(np.multiply.outer(y, k) * math.pi / LT) / k   # (..., n)
+        decay = np.exp(-self.alpha * math.pi**2 * np.add.outer(k**2, k**2) * t / LT**2)  # (m, n)
+        s = np.einsum("...m,mn,...n->...", sx, decay, sy)
+        return self.Tw + (self.T0 - self.Tw) * 16 / math.pi**2 * s
 
 
 def fluid_temperature(path):
@@ -68,7 +79,7 @@ def fluid_temperature(path):
         return f["position"][()][fluid], f["temperature"][()][fluid], float(f.attrs["dx"])
 
 
-def centre_temperature(x, T, dx):
+def centre_temperature(x, T, L):
     """The mean temperature of the fluid particles nearest the centre (the four around it)."""
     r = np.hypot(x[:, 0] - L / 2, x[:, 1] - L / 2)
     near = np.argsort(r)[:4]
@@ -79,6 +90,7 @@ def errors(case, times=TIMES, wall=WALL):
     """[(t, centre marea, centre series, error / |T0 - Tw|, rms error / |T0 - Tw|)] against the
     series with the isothermal sides at the wall surface (wall = "surface") or at the first wall
     rows ("rows")."""
+    c = Cavity(case)
     d = case_dx(case) if wall == "rows" else 0.0
     written = time_directories(case)
     out = []
@@ -87,15 +99,17 @@ def errors(case, times=TIMES, wall=WALL):
         if not match:
             raise SystemExit(f"{case}: no time directory {t}")
         x, T, dx = fluid_temperature(os.path.join(case, match[0], "state.h5"))
-        tc, xc = centre_temperature(x, T, dx)
-        te = exact(xc[0], xc[1], t, d)
-        rms = math.sqrt(np.mean((T - exact(x[:, 0], x[:, 1], t, d)) ** 2))
-        out.append((t, tc, float(te), (tc - te) / abs(T0 - TW), rms / abs(T0 - TW)))
+        tc, xc = centre_temperature(x, T, c.L)
+        te = c.exact(xc[0], xc[1], t, d)
+        rms = math.sqrt(np.mean((T - c.exact(x[:, 0], x[:, 1], t, d)) ** 2))
+        out.append((t, tc, float(te), (tc - te) / abs(c.T0 - c.Tw), rms / abs(c.T0 - c.Tw)))
     return out
 
 
 def main():
     case = sys.argv[1] if len(sys.argv) > 1 else "."
+    c = Cavity(case)
+    L, exact = c.L, c.exact
     latest = time_directories(case)[-1][0]
     times = [t for t in TIMES if t <= latest * (1 + 1e-9)]
     d = case_dx(case) if WALL == "rows" else 0.0
@@ -112,7 +126,7 @@ def main():
         tp, Tp = data[:, 0], data[:, 1]
         out = os.path.join(case, "postProcessing", "centre")
         np.savetxt(os.path.join(out, "centreT.dat"),
-                   np.column_stack([tp, Tp, [exact(L / 2, L / 2, t, d) if t > 0 else T0 for t in tp]]),
+                   np.column_stack([tp, Tp, [exact(L / 2, L / 2, t, d) if t > 0 else c.T0 for t in tp]]),
                    header="centre temperature: t[s] T_marea[C] T_series[C] (series: Carslaw & Jaeger 1959, "
                           f"{SIDE[WALL]})")
 
@@ -148,7 +162,7 @@ def main():
     a2.set_title("Along the row just below y = L/2")
     a2.legend(fontsize=8)
     a2.grid(alpha=0.3)
-    fig.suptitle("Heat conduction in the cavity, walls at 60 C, water from 20 C: marea and the exact series")
+    fig.suptitle(f"Heat conduction in the cavity, walls at {c.Tw:g} C, water from {c.T0:g} C: marea and the exact series")
     fig.tight_layout()
     fig.savefig(os.path.join(case, "heatConduction.png"), dpi=120)
     print("wrote heatConduction.png and postProcessing/centre/centreT.dat")

@@ -31,14 +31,35 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
                                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
-from mareaPost import case_dx, time_directories  # noqa: E402
+from mareaPost import case_dictionary, case_dx, field_value, region_box, time_directories  # noqa: E402
 
-L = 1e-3                                                  # m (system/particleDict)
-WALLS = {"left": 20.0, "right": 50.0, "bottom": 35.0, "top": 80.0}   # C (0/T)
-RANGE = max(WALLS.values()) - min(WALLS.values())
+SIDES = ("left", "right", "bottom", "top")                # the wall regions, one per side
 WALL = "surface"                                          # or "rows": see above
 CORNER = 0.1                                              # corner squares left out of the
                                                           # second largest error, fraction of L
+
+
+class Cavity:
+    """The problem of a case, from its dictionaries: the side L (the square fluid region 'water'
+    of system/particleDict, from the origin) and the temperature of each wall region (0/T)."""
+
+    def __init__(self, case):
+        low, high = region_box(case, "water")
+        if low[0] != 0 or low[1] != 0 or high[0] != high[1]:
+            raise SystemExit(f"{case}/system/particleDict: the series is for a square from (0 0), "
+                             f"the region 'water' is {low} .. {high}")
+        self.L = high[0]
+        T = case_dictionary(case, "0/T")
+        self.walls = {side: field_value(T, f"regions/{side}") for side in SIDES}
+        self.range = max(self.walls.values()) - min(self.walls.values())
+
+    def exact(self, x, y, dx=0.0, terms=401):
+        a = self.L + dx
+        x = np.asarray(x, dtype=float) + dx / 2
+        y = np.asarray(y, dtype=float) + dx / 2
+        w = self.walls
+        return (w["top"] * _side(x, y, a, terms) + w["bottom"] * _side(x, a - y, a, terms)
+                + w["right"] * _side(y, x, a, terms) + w["left"] * _side(y, a - x, a, terms))
 
 
 def _side(s, d, a, terms):
@@ -48,14 +69,6 @@ def _side(s, d, a, terms):
     # sinh(n pi d/a)/sinh(n pi), without overflow
     ratio = np.exp(arg_d - n * math.pi) * (1 - np.exp(-2 * arg_d)) / (1 - np.exp(-2 * n * math.pi))
     return (4 / (n * math.pi) * np.sin(arg_s) * ratio).sum(axis=-1)
-
-
-def exact(x, y, dx=0.0, terms=401):
-    a = L + dx
-    x = np.asarray(x, dtype=float) + dx / 2
-    y = np.asarray(y, dtype=float) + dx / 2
-    return (WALLS["top"] * _side(x, y, a, terms) + WALLS["bottom"] * _side(x, a - y, a, terms)
-            + WALLS["right"] * _side(y, x, a, terms) + WALLS["left"] * _side(y, a - x, a, terms))
 
 
 def latest_state(case):
@@ -70,10 +83,12 @@ def latest_state(case):
 
 
 def errors(case, wall=WALL):
-    """(time, largest |error| / RANGE, rms error / RANGE, largest away from the corners / RANGE,
-    x, T marea, T series) at the last time."""
+    """(time, largest |error| / wall range, rms error / wall range, largest away from the corners
+    / wall range, x, T marea, T series) at the last time."""
+    c = Cavity(case)
+    L, RANGE = c.L, c.range
     t, x, T = latest_state(case)
-    Te = exact(x[:, 0], x[:, 1], case_dx(case) if wall == "rows" else 0.0)
+    Te = c.exact(x[:, 0], x[:, 1], case_dx(case) if wall == "rows" else 0.0)
     e = T - Te
     cx = np.minimum(x[:, 0], L - x[:, 0]) < CORNER * L
     cy = np.minimum(x[:, 1], L - x[:, 1]) < CORNER * L
@@ -84,6 +99,8 @@ def errors(case, wall=WALL):
 
 def main():
     case = sys.argv[1] if len(sys.argv) > 1 else "."
+    cavity = Cavity(case)
+    L, RANGE = cavity.L, cavity.range
     for wall in ("surface", "rows"):
         t, emax, erms, eaway, x, T, Te = errors(case, wall)
         print(f"t = {t:g} s, series with the isothermal sides at the "
@@ -102,7 +119,7 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.8))
-    levels = np.arange(20, 81, 5)
+    levels = np.linspace(min(cavity.walls.values()), max(cavity.walls.values()), 13)
     c = a1.tricontourf(x[:, 0] / L, x[:, 1] / L, T, levels=levels, cmap="inferno")
     a1.tricontour(x[:, 0] / L, x[:, 1] / L, Te, levels=levels, colors="w", linewidths=0.8,
                   linestyles="--")
@@ -117,7 +134,7 @@ def main():
     a2.set_title(f"error: largest {100 * emax:.2f}% (at a corner), {100 * eaway:.2f}% away from "
                  f"the corners, rms {100 * erms:.2f}%", fontsize=9)
     a2.set_xlabel("x / L")
-    fig.suptitle("Steady conduction, walls left 20, bottom 35, right 50, top 80 C")
+    fig.suptitle("Steady conduction, walls " + ", ".join(f"{side} {cavity.walls[side]:g}" for side in SIDES) + " C")
     fig.tight_layout()
     fig.savefig(os.path.join(case, "heatConductionWalls.png"), dpi=120)
     print("wrote heatConductionWalls.png and postProcessing/steady/steady.dat")

@@ -17,7 +17,7 @@ parabola minus its sine series decaying in time) is
 marea's profile at a time is the x velocity of the fluid particles averaged over each lattice
 row (the particles stay on their rows: the flow is along x). The error at a time is the
 root-mean-square difference from the series over the rows, relative to the steady peak
-velocity F L^2/(8 nu).
+velocity F L^2/(8 nu). L, nu and F are read from the case's dictionaries.
 
 Writes postProcessing/profiles/profiles.dat (y, then marea and the series at each time) and
 poiseuille.png.
@@ -30,32 +30,47 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
                                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
-from mareaPost import channel_errors, report_channel  # noqa: E402
+from mareaPost import case_dictionary, channel_errors, kinematic_viscosity, region_box, report_channel  # noqa: E402
 
-L = 1e-3      # m, the gap (system/particleDict)
-NU = 1e-6     # m^2/s (constant/physicalProperties)
-F = 2e-4      # m/s^2, the body force (constant/g)
-PEAK = F * L**2 / (8 * NU)                 # 2.5e-5 m/s, the steady centre velocity
 TIMES = [0.0225, 0.1125, 0.225, 1.0]       # s, Morris's figure 2 (1 s: steady)
 
 
-def exact(y, t, terms=200):
-    u = F / (2 * NU) * y * (L - y)
-    for n in range(terms):
-        k = 2 * n + 1
-        u -= 4 * F * L**2 / (NU * math.pi**3 * k**3) * np.sin(k * math.pi * y / L) \
-            * math.exp(-k**2 * math.pi**2 * NU * t / L**2)
-    return u
+class Channel:
+    """The flow of a case, from its dictionaries: the gap L (the height of the fluid region
+    'water' of system/particleDict), nu (constant/physicalProperties) and the body force F (the
+    x component of constant/g)."""
+
+    def __init__(self, case):
+        low, high = region_box(case, "water")
+        if low[1] != 0:
+            raise SystemExit(f"{case}/system/particleDict: the series puts the bottom plate at y = 0, "
+                             f"the region 'water' starts at y = {low[1]:g}")
+        self.L = high[1]
+        self.nu = kinematic_viscosity(case)
+        self.F = case_dictionary(case, "constant/g").vector("value")[0]
+        self.peak = self.F * self.L**2 / (8 * self.nu)   # the steady centre velocity
+
+    def exact(self, y, t, terms=200):
+        L, nu, F = self.L, self.nu, self.F
+        u = F / (2 * nu) * y * (L - y)
+        for n in range(terms):
+            k = 2 * n + 1
+            u -= 4 * F * L**2 / (nu * math.pi**3 * k**3) * np.sin(k * math.pi * y / L) \
+                * math.exp(-k**2 * math.pi**2 * nu * t / L**2)
+        return u
 
 
 def errors(case, times=TIMES):
-    """[(t, L2 error / PEAK, max |rho/rho0 - 1|, y, u marea, u series)] at the given times."""
-    return channel_errors(case, exact, PEAK, times)
+    """[(t, L2 error / peak velocity, max |rho/rho0 - 1|, y, u marea, u series)] at the given times."""
+    c = Channel(case)
+    return channel_errors(case, c.exact, c.peak, times)
 
 
 def main():
     case = sys.argv[1] if len(sys.argv) > 1 else "."
-    report_channel(case, "poiseuille", "Poiseuille", exact, PEAK, "peak velocity", r"$u\ /\ (F L^2 / 8\nu)$", L, TIMES, "lower center")
+    c = Channel(case)
+    report_channel(case, "poiseuille", "Poiseuille", c.exact, c.peak, "peak velocity", r"$u\ /\ (F L^2 / 8\nu)$", c.L,
+                   TIMES, "lower center")
 
 
 if __name__ == "__main__":

@@ -34,17 +34,26 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
                                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
-from mareaPost import time_directories  # noqa: E402
+from mareaPost import region_box, time_directories  # noqa: E402
 
-L = 1e-3          # m, the cavity's side (system/particleDict)
 NPROFILE = 101    # points on each centreline, walls included
 NGRID = 101       # grid of the stream function, walls included
 
 
 
 
+def cavity_side(case):
+    """L, the side of the square fluid region 'water' of system/particleDict, from the origin."""
+    low, high = region_box(case, "water")
+    if low[0] != 0 or low[1] != 0 or high[0] != high[1]:
+        raise SystemExit(f"{case}/system/particleDict: the cavity is a square from (0 0), "
+                         f"the region 'water' is {low} .. {high}")
+    return high[0]
+
+
 def read(path):
-    """The particles of a state.h5 as a dict (position, velocity, volume, kind, h, lid speed)."""
+    """The particles of a <case>/<time>/state.h5 as a dict (position, velocity, volume, kind, h,
+    lid speed U, and the cavity's side L from the case's system/particleDict)."""
     import h5py
     with h5py.File(path, "r") as f:
         s = {key: f[key][()] for key in ("position", "velocity", "mass", "density", "kind", "region")}
@@ -55,6 +64,7 @@ def read(path):
     lid = s["region"] == names.index("lid")
     s["U"] = float(np.abs(s["velocity"][lid, 0]).max())
     s["volume"] = s["mass"] / s["density"]
+    s["L"] = cavity_side(os.path.dirname(os.path.dirname(os.path.abspath(path))))
     return s
 
 
@@ -95,6 +105,7 @@ def particle_velocity(s):
 def centrelines(s):
     """(y, u along x = L/2), (x, v along y = L/2) of a state."""
     x, v, vol = particle_velocity(s)
+    L = s["L"]
     t = np.linspace(0, L, NPROFILE)
     vertical = np.column_stack([np.full_like(t, L / 2), t])
     horizontal = np.column_stack([t, np.full_like(t, L / 2)])
@@ -106,7 +117,7 @@ def centrelines(s):
 def velocity_grid(s, n=NGRID):
     """The grid coordinates and the interpolated (u, v) on an n x n grid of the cavity."""
     x, v, vol = particle_velocity(s)
-    g = np.linspace(0, L, n)
+    g = np.linspace(0, s["L"], n)
     gx, gy = np.meshgrid(g, g)                    # [iy, ix]
     uv = shepard(np.column_stack([gx.ravel(), gy.ravel()]), x, v, vol, s["h"])[0]
     return g, uv[:, 0].reshape(n, n), uv[:, 1].reshape(n, n)
@@ -150,7 +161,7 @@ def density_range(s):
 
 
 def write(case, name, a):
-    s, U = a["state"], a["state"]["U"]
+    s, U, L = a["state"], a["state"]["U"], a["state"]["L"]
     out = os.path.join(case, "postProcessing", "centreline", name)
     os.makedirs(out, exist_ok=True)
     head = (f"shear-driven cavity, t = {s['time']:g} s, lid speed U = {U:g} m/s, L = {L:g} m, "
@@ -171,7 +182,7 @@ def plot(path, a, title, reference=None):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    U = a["state"]["U"]
+    U, L = a["state"]["U"], a["state"]["L"]
     g = a["grid"] / L
     fig, (ax0, ax1) = plt.subplots(1, 2, figsize=(11, 4.8))
     speed = np.hypot(a["gu"], a["gv"]) / U
@@ -229,6 +240,7 @@ def main():
     t_last, name = times[-1]
     a = analyse(case, name)
     s = a["state"]
+    L = s["L"]
     out = write(case, name, a)
     cx, cy, cpsi = a["centre"]
     rmin, rmax = density_range(s)

@@ -35,7 +35,6 @@ for _path in (os.path.join(os.environ.get("MAREA_PROJECT_DIR", ""), "tutorials",
         break
 import plotShearDrivenCavity as cavity  # noqa: E402
 
-L = cavity.L
 
 # Ghia, Ghia & Shin (1982), Table I, Re = 100: y/L and u/U on the vertical centreline.
 GHIA_Y = np.array([1.0000, 0.9766, 0.9688, 0.9609, 0.9531, 0.8516, 0.7344, 0.6172, 0.5000,
@@ -55,7 +54,7 @@ GHIA_CENTRE = (0.6172, 0.7344)     # x/L, y/L of the primary vortex (psi = -0.10
 def errors(a):
     """(L2 u, max u, L2 v, max v) relative to U at Ghia's interior points, marea's values there,
     and the distance of the vortex centre from Ghia's, in L."""
-    U = a["state"]["U"]
+    U, L = a["state"]["U"], a["state"]["L"]
     s = a["t"] / L
     u = np.interp(GHIA_Y[1:-1], s, a["u"] / U)
     v = np.interp(GHIA_X[1:-1], s, a["v"] / U)
@@ -74,6 +73,7 @@ def main():
     t_last, name = times[-1]
     a = cavity.analyse(case, name)
     s = a["state"]
+    L = s["L"]
     out = cavity.write(case, name, a)
     e = errors(a)
     np.savetxt(os.path.join(out, "ghia.dat"),
