@@ -2,6 +2,7 @@
 
 The tests run with a Python that has Debian's python3-vtk9, python3-h5py and numpy
 (/usr/bin/python3 here; the pyenv shim on PATH does not see them)."""
+import math
 import os
 import re
 import shutil
@@ -21,6 +22,10 @@ except ImportError as error:  # say what to install instead of a traceback
 SOURCE_DIR = os.environ["MAREA_SOURCE_DIR"]
 BIN_DIR = os.environ["MAREA_BIN"]
 WORK_DIR = os.environ.get("MAREA_TEST_WORK", os.path.join(os.getcwd(), "cases"))
+
+# The tests read a case's values the way the tutorials' plot scripts do (YAML, vectors either way).
+sys.path.insert(0, os.path.join(SOURCE_DIR, "etc", "python"))
+from mareaPost import case_dictionary, region_box  # noqa: E402,F401
 
 
 def prepare(source, name):
@@ -98,10 +103,33 @@ def edit(path, old, new):
         f.write(text.replace(old, new))
 
 
-def resize_cavity(case, n, side=1e-3):
-    """Sets a copied shear-driven cavity (tutorials/shearDrivenCavity*) to n x n fluid
-    particles: dx = side/n, and the lid 4 dx over the side walls as in the tutorials."""
+def set_dx(case, dx):
+    """Sets dx of a copied case's system/particleDict (its 'dx:' line; the comments stay)."""
     path = f"{case}/system/particleDict"
+    with open(path) as f:
+        text = f.read()
+    text, count = re.subn(r"^dx:(\s+)\S+", lambda m: f"dx:{m.group(1)}{dx!r}", text, flags=re.M)
+    assert count == 1, f"{path}: no single 'dx:' line"
+    with open(path, "w") as f:
+        f.write(text)
+    check(case_dictionary(case, "system/particleDict").number("dx") == dx, f"{path}: dx = {dx!r}")
+
+
+def coarsen(case, factor=2):
+    """Multiplies dx of a copied case by factor (2: half the resolution); returns the new dx."""
+    dx = factor * case_dictionary(case, "system/particleDict").number("dx")
+    set_dx(case, dx)
+    return dx
+
+
+def resize_cavity(case, n):
+    """Sets a copied shear-driven cavity (tutorials/shearDrivenCavity*) to n x n fluid
+    particles: dx = L/n (L the side of its region 'water'), and the lid 4 dx over the side walls
+    as in the tutorials."""
+    path = f"{case}/system/particleDict"
+    low, high = region_box(case, "water")
+    side = high[0]
+    assert (low == 0).all() and high[1] == side, f"{path}: the region 'water' is not a square from (0 0)"
     with open(path) as f:
         text = f.read()
     dx = side / n
@@ -113,30 +141,58 @@ def resize_cavity(case, n, side=1e-3):
         f.write(text)
 
 
+def particle_totals(path):
+    """{kind: (count, sorted ids, mass sum)} of the fluid (kind 0) and the walls (kind 1) of a
+    particles.h5 or state.h5. The mass sum is math.fsum's, correctly rounded: it does not depend
+    on the order the particles are stored in, which reordering changes."""
+    s = read_state(path)
+    totals = {}
+    for kind in (0, 1):
+        mine = s["kind"] == kind
+        totals[kind] = (int(mine.sum()), np.sort(s["id"][mine]), math.fsum(s["mass"][mine]))
+    return totals
+
+
+def check_particles_conserved(case, label=""):
+    """At every write time, the fluid and the walls hold exactly the particles genParticles wrote
+    to constant/particles.h5: the same count, the same ids, the same mass sum to the last bit."""
+    start = particle_totals(f"{case}/constant/particles.h5")
+    times = time_directories(case)
+    for name in times:
+        now = particle_totals(f"{case}/{name}/state.h5")
+        for kind, what in ((0, "fluid"), (1, "wall")):
+            (n0, ids0, m0), (n, ids, m) = start[kind], now[kind]
+            if n != n0:
+                raise AssertionError(f"{label}t = {name}: {n} {what} particles, constant/particles.h5 has {n0}")
+            if not np.array_equal(ids, ids0):
+                raise AssertionError(f"{label}t = {name}: the {what} particles' ids differ from constant/particles.h5")
+            if m != m0:
+                raise AssertionError(f"{label}t = {name}: {what} mass {m!r}, constant/particles.h5 has {m0!r}")
+    check(len(times) > 0 and start[0][0] > 0,
+          f"{label}at all {len(times)} write times the {start[0][0]} fluid and {start[1][0]} wall particles of "
+          f"constant/particles.h5, the same ids, fluid mass {start[0][2]!r} and wall mass {start[1][2]!r} "
+          "to the last bit")
+
+
 def check_contained_and_conserved(case, lower, upper, where, label="", margin=0.0):
     """At every write time, every fluid particle lies in the box [lower, upper] grown by margin
-    on every side (it passed no wall) and the total fluid mass is the same to the last bit.
-    With a margin, the largest distance a particle reached beyond the box is printed."""
-    mass0 = None
+    on every side (it passed no wall), and the particles are those of constant/particles.h5
+    (check_particles_conserved). With a margin, the largest distance a particle reached beyond
+    the box is printed."""
     overshoot = 0.0
     times = time_directories(case)
     for name in times:
         s = read_state(f"{case}/{name}/state.h5")
-        fluid = s["kind"] == 0
-        x = s["position"][fluid]
+        x = s["position"][s["kind"] == 0]
         beyond = np.maximum(np.asarray(lower) - x, x - np.asarray(upper)).max(axis=1)
         overshoot = max(overshoot, beyond.max())
         inside = beyond <= margin
         if not inside.all():
             raise AssertionError(f"{label}t = {name}: {np.sum(~inside)} fluid particles outside the {where}, "
                                  f"e.g. {x[~inside][0]}")
-        mass = s["mass"][fluid].sum()
-        mass0 = mass if mass0 is None else mass0
-        if mass != mass0:
-            raise AssertionError(f"{label}t = {name}: fluid mass {mass!r} != {mass0!r}")
     within = f" (within {margin:.3g} m of it; at most {max(overshoot, 0.0):.3g} m beyond)" if margin > 0 else ""
     check(len(times) > 0, f"{label}every fluid particle inside the {where}{within} at all {len(times)} write times")
-    check(True, f"{label}total fluid mass {mass0} kg/m unchanged to the last bit")
+    check_particles_conserved(case, label)
 
 
 def check(condition, message):
@@ -150,10 +206,10 @@ def check_channel_flow(tutorial, reference, scale_name, tolerance=0.02, density=
     instead of L/40) to its end time: at each of the reference's times the L2 error of the
     particle rows' velocity profile against its series solution is under `tolerance` of the
     velocity scale, the density within `density` of rho0; every fluid particle stays in the
-    channel and the fluid mass is conserved exactly. `reference` is the tutorial's plot
-    module, which carries the series and reads the profiles."""
+    channel (its fluid region 'water') and the particles are conserved exactly. `reference` is
+    the tutorial's plot module, which carries the series and reads the profiles."""
     case = prepare(f"tutorials/{tutorial}", tutorial)
-    edit(f"{case}/system/particleDict", "dx:        2.5e-5", "dx:        5e-5")
+    coarsen(case)
     run("genParticles", case)
     run("wcsph", case)
     for t, err, drho, y, u, ue in reference.errors(case):
@@ -161,4 +217,4 @@ def check_channel_flow(tutorial, reference, scale_name, tolerance=0.02, density=
                                f"(tolerance {100 * tolerance:.0f}%), {len(y)} rows")
         check(drho < density, f"t = {t:g} s: max |rho/rho0 - 1| = {100 * drho:.3f}% "
                               f"(tolerance {100 * density:.0f}%)")
-    check_contained_and_conserved(case, (0, 0), (5e-4, reference.L), "channel")
+    check_contained_and_conserved(case, *region_box(case, "water"), "channel")

@@ -2,12 +2,14 @@
 particles, PySPH's elliptical-drop spacing) to t = 0.076 s, for the seed's three formulations
 (Euler, classic SPH with artificial viscosity, WCSPH with Morris's viscosity): the semi-major
 axis against the exact ellipse of Monaghan (1994), integrated in the tutorial's
-plotCircularPatch.py; no particle leaves the domain; the fluid mass is conserved exactly."""
+plotCircularPatch.py; no particle leaves the domain; the particles and their mass are those of
+constant/particles.h5 at every write time."""
 import os
 import sys
 
 import numpy as np
-from mareaCase import SOURCE_DIR, check, edit, prepare, read_state, run, time_directories
+from mareaCase import (SOURCE_DIR, case_dictionary, check, check_particles_conserved, coarsen, prepare,
+                       read_state, run, time_directories)
 
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "circularPatch"))
 import plotCircularPatch as patch  # noqa: E402  (the tutorial's exact solution and measure)
@@ -22,32 +24,29 @@ FORMULATIONS = {
     "WCSPH": ["-set", "sphSchemes/viscosity/type=morris"],
 }
 
-
-
 for name, overrides in FORMULATIONS.items():
     case = prepare("tutorials/circularPatch", f"circularPatch_{name}")
-    edit(f"{case}/system/particleDict", "dx:        0.0125", "dx:        0.025")
+    coarsen(case)
     run("genParticles", case)
     run("wcsph", case, *overrides)
     times = time_directories(case)
-    check(times[-1] == "0.076", f"{name}: ran to t = 0.076 s")
+    end = case_dictionary(case, "system/controlDict").number("endTime")
+    check(float(times[-1]) == end, f"{name}: ran to t = {end:g} s")
 
-    mass0 = None
+    # the domain of system/particleDict: a particle leaving it would have stopped the run
+    domain = case_dictionary(case, "system/particleDict")
+    low, high = domain.vector("domain/min"), domain.vector("domain/max")
     for t in times:
-        s = read_state(f"{case}/{t}/state.h5")
-        x = s["position"]
-        inside = (abs(x[:, 0]) < 3) & (abs(x[:, 1]) < 1.5)
+        x = read_state(f"{case}/{t}/state.h5")["position"]
+        inside = ((x > low) & (x < high)).all(axis=1)
         if not inside.all():
             raise AssertionError(f"{name}, t = {t}: {np.sum(~inside)} particles outside the domain")
-        mass = s["mass"].sum()
-        mass0 = mass if mass0 is None else mass0
-        if mass != mass0:
-            raise AssertionError(f"{name}, t = {t}: mass {mass!r} != {mass0!r}")
-    check(True, f"{name}: all {len(s['mass'])} particles inside the domain, mass unchanged to the last bit")
+    check(len(times) > 0, f"{name}: every particle inside the domain {low} .. {high} at all {len(times)} write times")
+    check_particles_conserved(case, f"{name}: ")
 
-    s = read_state(f"{case}/0.076/state.h5")
+    s = read_state(f"{case}/{times[-1]}/state.h5")
     a, b, angle = patch.semi_axes(s["position"], s["dx"], s["mass"])
-    exact = patch.exact_a([0.076])[0]
+    exact = patch.Patch(case).exact_a([end])[0]
     error = a / exact - 1
     print(f"{name}: a = {a:.5f} m, exact {exact:.5f} m, b = {b:.5f} m (exact {1 / exact:.5f}), "
           f"a b / R^2 = {a * b:.4f}, major axis at {angle:.2f} deg")

@@ -1,12 +1,13 @@
 """The dam-collapse tutorial (seed 5.3.1) at a coarser spacing (dx = a/40 instead of a/80) to
 Time = t sqrt(g/a) = 1.5: the surge front Z/a and the column height H/a against Martin & Moyce's
 experiment (seed Table 1, carried in the tutorial's plotDamCollapse.py with its source), at
-Time 0.71 and 1.39; no fluid particle leaves the tank; the fluid mass is conserved exactly."""
+Time 0.71 and 1.39; no fluid particle leaves the tank; the particles and their mass are those of
+constant/particles.h5 at every write time."""
 import math
 import os
 import sys
 
-from mareaCase import SOURCE_DIR, check, check_contained_and_conserved, edit, prepare, run
+from mareaCase import SOURCE_DIR, check, check_contained_and_conserved, coarsen, prepare, region_box, run
 
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "damCollapse"))
 import plotDamCollapse as collapse  # noqa: E402  (the tutorial's reference values and measures)
@@ -22,17 +23,18 @@ TOLERANCE = {"H": (0.05, 0.05), "Z": (0.12, 0.05)}
 
 
 case = prepare("tutorials/damCollapse", "damCollapse")
-edit(f"{case}/system/particleDict", "dx:        0.0125", "dx:        0.025")
+coarsen(case)
 run("genParticles", case)
-end = 1.5 / math.sqrt(collapse.G / collapse.A)
+column = collapse.Column(case)
+end = 1.5 / math.sqrt(column.g / column.a)
 run("wcsph", case, "-set", f"controlDict/endTime={end:.4f}", "-set", "controlDict/writeInterval=0.01")
 
 t, z, h, source = collapse.collapse(case)
 print(f"Z and H from the {source}")
-for k, (time, hi, he, eh, zi, ze, ez) in enumerate(collapse.errors(t, z, h)):
+for k, (time, hi, he, eh, zi, ze, ez) in enumerate(collapse.errors(case, t, z, h)):
     check(abs(eh) < TOLERANCE["H"][k],
           f"Time {time}: H/a = {hi:.3f}, experiment {he}: {100 * eh:+.1f}% (tolerance {100 * TOLERANCE['H'][k]:.0f}%)")
     check(abs(ez) < TOLERANCE["Z"][k],
           f"Time {time}: Z/a = {zi:.3f}, experiment {ze}: {100 * ez:+.1f}% (tolerance {100 * TOLERANCE['Z'][k]:.0f}%)")
 
-check_contained_and_conserved(case, (0, 0), (5, 2), "tank")
+check_contained_and_conserved(case, *region_box(case, "tank"), "tank")

@@ -4,11 +4,12 @@ time 1 s: the centre temperature against the exact Fourier series (carried in th
 plotHeatConduction.py with its source) at t = 0.3, 0.6 and 1 s within 1% of T0 - Tw, the
 series of side L, isothermal at the wall surface: the walls' temperature is mirrored about the
 surface (sphSchemes energy wallTemperature: mirrored, the default with adami walls; see the
-tutorial's script); no fluid particle leaves the cavity; the fluid mass is conserved exactly."""
+tutorial's script); no fluid particle leaves the cavity; the particles and
+their mass are those of constant/particles.h5 at every write time."""
 import os
 import sys
 
-from mareaCase import SOURCE_DIR, check, check_contained_and_conserved, edit, prepare, run
+from mareaCase import SOURCE_DIR, check, check_contained_and_conserved, coarsen, prepare, region_box, run
 
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "heatConduction"))
 import plotHeatConduction as reference  # noqa: E402  (the tutorial's series and measures)
@@ -18,10 +19,8 @@ import plotHeatConduction as reference  # noqa: E402  (the tutorial's series and
 # held fixed (isothermal at the first wall rows) miss by -4.6%, -5.6%, -3.4% and fail.
 TOLERANCE = 0.01
 
-
-
 case = prepare("tutorials/heatConduction", "heatConduction")
-edit(f"{case}/system/particleDict", "dx:        2.5e-5", "dx:        5e-5")
+coarsen(case)
 run("genParticles", case)
 run("wcsph", case, "-set", "controlDict/writeInterval=0.1")
 
@@ -29,4 +28,4 @@ for t, tc, te, err, rms in reference.errors(case, [0.3, 0.6, 1.0], wall="surface
     check(abs(err) < TOLERANCE, f"t = {t:g} s: centre {tc:.3f} C, series {te:.3f} C: {100 * err:+.2f}% "
                                 f"of T0 - Tw (tolerance {100 * TOLERANCE:.0f}%); rms over the fluid {100 * rms:.2f}%")
 
-check_contained_and_conserved(case, (0, 0), (reference.L, reference.L), "cavity")
+check_contained_and_conserved(case, *region_box(case, "water"), "cavity")

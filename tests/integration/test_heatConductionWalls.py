@@ -4,11 +4,12 @@ steady field against the Fourier series of Laplace's equation (carried in the tu
 plotHeatConductionWalls.py with its source) of side L, isothermal at the wall surface (the
 walls' temperatures mirrored about it, the default with adami walls): the largest error away
 from the corners (the series' singular points) and the root-mean-square error within 2% of
-the wall range; no fluid particle leaves the cavity; the fluid mass is conserved exactly."""
+the wall range; no fluid particle leaves the cavity; the particles and
+their mass are those of constant/particles.h5 at every write time."""
 import os
 import sys
 
-from mareaCase import SOURCE_DIR, check, check_contained_and_conserved, edit, prepare, run
+from mareaCase import SOURCE_DIR, check, check_contained_and_conserved, coarsen, prepare, region_box, run
 
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "heatConductionWalls"))
 import plotHeatConductionWalls as reference  # noqa: E402  (the tutorial's series and measures)
@@ -18,10 +19,8 @@ import plotHeatConductionWalls as reference  # noqa: E402  (the tutorial's serie
 # by 9.3% away from the corners and fail.
 TOLERANCE = 0.02
 
-
-
 case = prepare("tutorials/heatConductionWalls", "heatConductionWalls")
-edit(f"{case}/system/particleDict", "dx:        2.5e-5", "dx:        5e-5")
+coarsen(case)
 run("genParticles", case)
 run("wcsph", case, "-set", "controlDict/writeInterval=0.5")
 
@@ -30,4 +29,4 @@ check(eaway < TOLERANCE, f"t = {t:g} s: largest error away from the corners {100
                          f"range (tolerance {100 * TOLERANCE:.0f}%; at the corners {100 * emax:.2f}%)")
 check(erms < TOLERANCE, f"t = {t:g} s: rms error {100 * erms:.2f}% of the wall range (tolerance {100 * TOLERANCE:.0f}%)")
 
-check_contained_and_conserved(case, (0, 0), (reference.L, reference.L), "cavity")
+check_contained_and_conserved(case, *region_box(case, "water"), "cavity")

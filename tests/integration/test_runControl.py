@@ -61,11 +61,13 @@ wait_for_times(case, 5)
 time.sleep(0.37)
 process.kill()
 process.wait()
-for t in time_directories(case):
-    points, arrays, _ = read_vtp(f"{case}/{t}/fluid.vtp")
-    read_state(f"{case}/{t}/state.h5")
-    assert len(points) == 1682, f"{t} incomplete"
-check(True, f"SIGKILL: all {len(time_directories(case))} time directories complete")
+fluid = int((read_state(f"{case}/constant/particles.h5")["kind"] == 0).sum())
+written = time_directories(case)
+complete = [t for t in written
+            if len(read_vtp(f"{case}/{t}/fluid.vtp")[0]) == fluid
+            and int((read_state(f"{case}/{t}/state.h5")["kind"] == 0).sum()) == fluid]
+check(len(written) >= 5 and complete == written,
+      f"SIGKILL: all {len(written)} time directories complete ({fluid} fluid particles in fluid.vtp and state.h5)")
 latest = time_directories(case)[-1]
 log = run("wcsph", case, "-set", f"controlDict/endTime={float(latest) + 0.02:.6g}")
 check(f"Restarting from" in log and latest in log, f"SIGKILL: restarts from the newest time {latest}")

@@ -16,7 +16,7 @@ from mareaCase import SOURCE_DIR, check, check_contained_and_conserved, prepare,
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "shearDrivenCavity"))
 import plotShearDrivenCavity as reference  # noqa: E402  (the tutorial's interpolation and centre)
 
-L = reference.L
+L = reference.cavity_side(os.path.join(SOURCE_DIR, "tutorials", "shearDrivenCavity"))
 END = 0.1                  # s
 CENTRE = (0.5, 0.76)       # x/L, y/L: the seed's figure 2b; the Stokes-flow cavity's centre
 # Measured at 0.1 s: 0.006 to 0.008 L from CENTRE at the three resolutions (0.04 to 0.05 L

@@ -15,7 +15,7 @@ sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "shearDrivenCavityRe100
 import plotShearDrivenCavity as cavity  # noqa: E402
 import plotShearDrivenCavityRe100 as reference  # noqa: E402  (Ghia et al.'s table)
 
-L = cavity.L
+L = cavity.cavity_side(os.path.join(SOURCE_DIR, "tutorials", "shearDrivenCavityRe100"))
 N = 30
 END = 0.04                 # s
 GHIA_PSI = -0.103423       # U L, Ghia's primary vortex
