@@ -31,5 +31,6 @@ set_tests_properties(benchmarkSmoke PROPERTIES LABELS integration ENVIRONMENT OM
 marea_add_case_test(heatConduction test_heatConduction.py validation)
 marea_add_case_test(heatConductionWalls test_heatConductionWalls.py validation)
 marea_add_case_test(reordering test_reordering.py integration)
+marea_add_case_test(paraMarea test_paraMarea.py integration)
 marea_add_case_test(shearDrivenCavity test_shearDrivenCavity.py validation)
 marea_add_case_test(shearDrivenCavityRe100 test_shearDrivenCavityRe100.py validation)

@@ -66,10 +66,12 @@ void clone(const fs::path& source, const fs::path& target, bool latestTime, bool
                          "give the directory that holds system/, constant/ and 0/");
     const fs::path src = absolutePath(source);
     const fs::path dst = absolutePath(target);
-    if (isInside(dst, src) || isInside(src, dst))
-        throw CloneError(
-            fmt::format("the target {} and the source {} lie inside one another", dst.string(), src.string()),
-            "clone to a directory beside the source, e.g. ../" + src.filename().string() + "Clone");
+    // A target inside the source is fine (only the inputs listed by caseEntries are copied, never
+    // the target itself: a tutorial keeps its variants in sub-folders); a source inside the target
+    // is not, since -force would remove the source.
+    if (isInside(src, dst))
+        throw CloneError(fmt::format("the source {} lies inside the target {}", src.string(), dst.string()),
+                         "clone to a directory beside the source, e.g. ../" + src.filename().string() + "Clone");
     if (fs::exists(dst) && !force)
         throw CloneError(dst.string() + " exists", "choose another TARGET, or add -force to replace it");
     if (!fs::is_directory(dst.parent_path()))
