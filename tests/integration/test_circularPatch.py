@@ -15,7 +15,7 @@ sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "circularPatch"))
 import plotCircularPatch as patch  # noqa: E402  (the tutorial's exact solution and measure)
 
 # |a/a_exact - 1| at t = 0.076 s. At the tutorial's dx = 0.0125 m all three are within 0.5%;
-# at dx = 0.025 m they are measured in the tutorials' README.
+# at dx = 0.025 m this test prints them.
 TOLERANCE = 0.01
 FORMULATIONS = {
     "euler": [],

@@ -12,5 +12,5 @@ from mareaCase import SOURCE_DIR, check_channel_flow
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "couette"))
 import plotCouette as reference  # noqa: E402  (the tutorial's series solution and profiles)
 
-# L2 error / plate speed: 2% is the issue's target; measured at dx = L/20, see the tutorials' README.
+# L2 error / plate speed: 2% is the issue's target; measured at dx = L/20, see tutorials/couette/README.md.
 check_channel_flow("couette", reference, "plate speed", tolerance=0.02, density=0.01)

@@ -17,7 +17,7 @@ import plotDamCollapse as collapse  # noqa: E402  (the tutorial's reference valu
 # of this case (Monaghan's: +17% at 0.71, +11% at 1.39, seed Table 1): Martin & Moyce's front
 # lags in the first instants. That is a known disagreement, not a bound to meet by tuning: the
 # front moves further ahead as dx falls (Z at 0.71: +8.8% at a/40, +10.9% at a/80, +12.3% at
-# a/160; README, damCollapse). The 12% at Time 0.71 therefore only guards against regressions
+# a/160; tutorials/damCollapse/README.md). The 12% at Time 0.71 therefore only guards against regressions
 # (measured +8.8% here); the 5% holds at Time 1.39 (measured +2.6% here).
 TOLERANCE = {"H": (0.05, 0.05), "Z": (0.12, 0.05)}
 

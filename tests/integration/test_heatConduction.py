@@ -15,7 +15,7 @@ sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "heatConduction"))
 import plotHeatConduction as reference  # noqa: E402  (the tutorial's series and measures)
 
 # |centre error| / |T0 - Tw|. Measured at dx = L/20: +0.24%, -0.10%, -0.09% at 0.3, 0.6, 1 s
-# (the tutorials' README), so 1% leaves a margin of 4; the issue's target was 2%. The walls
+# (tutorials/heatConduction/README.md), so 1% leaves a margin of 4; the issue's target was 2%. The walls
 # held fixed (isothermal at the first wall rows) miss by -4.6%, -5.6%, -3.4% and fail.
 TOLERANCE = 0.01
 

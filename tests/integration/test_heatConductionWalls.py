@@ -15,7 +15,7 @@ sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "heatConductionWalls"))
 import plotHeatConductionWalls as reference  # noqa: E402  (the tutorial's series and measures)
 
 # error / wall range. Measured at dx = L/20: 0.46% away from the corners, rms 0.38% (the
-# tutorials' README): a margin of 4 or more. The walls held fixed, against this series, miss
+# tutorials/heatConductionWalls/README.md): a margin of 4 or more. The walls held fixed, against this series, miss
 # by 9.3% away from the corners and fail.
 TOLERANCE = 0.02
 
