@@ -142,36 +142,42 @@ def resize_cavity(case, n):
 
 
 def particle_totals(path):
-    """{kind: (count, sorted ids, mass sum)} of the fluid (kind 0) and the walls (kind 1) of a
-    particles.h5 or state.h5. The mass sum is math.fsum's, correctly rounded: it does not depend
-    on the order the particles are stored in, which reordering changes."""
+    """{kind: (count, ids sorted, masses in the order of the ids, mass sum)} of the fluid (kind 0)
+    and the walls (kind 1) of a particles.h5 or state.h5. Sorted by id, and the sum taken with
+    math.fsum (correctly rounded), nothing depends on the order the particles are stored in, which
+    reordering changes."""
     s = read_state(path)
     totals = {}
     for kind in (0, 1):
         mine = s["kind"] == kind
-        totals[kind] = (int(mine.sum()), np.sort(s["id"][mine]), math.fsum(s["mass"][mine]))
+        order = np.argsort(s["id"][mine], kind="stable")
+        masses = s["mass"][mine][order]
+        totals[kind] = (int(mine.sum()), s["id"][mine][order], masses, math.fsum(masses))
     return totals
 
 
 def check_particles_conserved(case, label=""):
     """At every write time, the fluid and the walls hold exactly the particles genParticles wrote
-    to constant/particles.h5: the same count, the same ids, the same mass sum to the last bit."""
+    to constant/particles.h5: the same count, the same ids, each particle's mass and so the mass
+    sum the same to the last bit."""
     start = particle_totals(f"{case}/constant/particles.h5")
     times = time_directories(case)
     for name in times:
         now = particle_totals(f"{case}/{name}/state.h5")
         for kind, what in ((0, "fluid"), (1, "wall")):
-            (n0, ids0, m0), (n, ids, m) = start[kind], now[kind]
+            (n0, ids0, m0, sum0), (n, ids, m, total) = start[kind], now[kind]
             if n != n0:
                 raise AssertionError(f"{label}t = {name}: {n} {what} particles, constant/particles.h5 has {n0}")
             if not np.array_equal(ids, ids0):
                 raise AssertionError(f"{label}t = {name}: the {what} particles' ids differ from constant/particles.h5")
-            if m != m0:
-                raise AssertionError(f"{label}t = {name}: {what} mass {m!r}, constant/particles.h5 has {m0!r}")
+            if not np.array_equal(m, m0) or total != sum0:
+                changed = int(np.sum(m != m0))
+                raise AssertionError(f"{label}t = {name}: {what} mass {total!r}, constant/particles.h5 has {sum0!r} "
+                                     f"({changed} particles' masses differ)")
     check(len(times) > 0 and start[0][0] > 0,
           f"{label}at all {len(times)} write times the {start[0][0]} fluid and {start[1][0]} wall particles of "
-          f"constant/particles.h5, the same ids, fluid mass {start[0][2]!r} and wall mass {start[1][2]!r} "
-          "to the last bit")
+          f"constant/particles.h5, the same ids and masses, fluid mass {start[0][3]!r} and wall mass "
+          f"{start[1][3]!r} to the last bit")
 
 
 def check_contained_and_conserved(case, lower, upper, where, label="", margin=0.0):
