@@ -5,11 +5,15 @@ speed stays below 2% of sqrt(g H), the pressure of the bottom row of fluid is wi
 rho0 g (H - y), and the wall pressure (the first wall row, dx/2 below the floor) within 2% of
 hydrostatic."""
 import numpy as np
-from mareaCase import check, prepare, read_state, run
+from mareaCase import case_dictionary, check, prepare, read_state, region_box, run
 
-g, H, rho0 = 9.81, 1.0, 1000.0
 for walls in ("adami", "virtual"):
     case = prepare("tests/integration/cases/hydrostaticTank", f"hydrostaticTank-{walls}")
+    # the case's gravity, density and water height (the region 'water' from y = 0)
+    g = float(np.linalg.norm(case_dictionary(case, "constant/g").vector("value")))
+    rho0 = case_dictionary(case, "constant/physicalProperties").number("rho0")
+    low, high = region_box(case, "water")
+    H = high[1] - low[1]
     run("genParticles", case)
     run("wcsph", case, "-set", f"sphSchemes/walls/type={walls}")
     state = read_state(f"{case}/1/state.h5")
