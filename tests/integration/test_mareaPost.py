@@ -1,0 +1,58 @@
+"""The case reader of the plot scripts and tests (etc/python/mareaPost.py): a vector entry written
+either way the dictionaries allow, OpenFOAM's (0 -9.81) or the YAML list [0, -9.81]; numbers that
+YAML 1.1 leaves as strings (1e-3); the initial-field forms; and a missing or malformed entry
+stopping with the file and the key."""
+import os
+
+import numpy as np
+from mareaCase import WORK_DIR, check
+from mareaPost import case_dictionary, field_value, vector
+
+case = os.path.join(WORK_DIR, "mareaPostCase")
+os.makedirs(os.path.join(case, "system"), exist_ok=True)
+os.makedirs(os.path.join(case, "0"), exist_ok=True)
+with open(os.path.join(case, "system", "particleDict"), "w") as f:
+    f.write("dx: 1e-3   # YAML 1.1 reads this as a string\n"
+            "regions:\n"
+            "  water: { type: fluid, shape: box, min: (0 -9.81), max: [1, 2.5e-5] }\n"
+            "  bad:   { min: (0 x), max: 3 }\n")
+with open(os.path.join(case, "0", "U"), "w") as f:
+    f.write("internalField: uniform (0 0)\nregions:\n  lid: uniform (1e-3 0)\n  other: { uniform: [2, 3] }\n"
+            "  swirl: expression 10*x, -10*y\n")
+with open(os.path.join(case, "0", "T"), "w") as f:
+    f.write("internalField: uniform 20\nregions:\n  walls: uniform 60\n")
+with open(os.path.join(case, "system", "broken"), "w") as f:
+    f.write("a: [1, 2\n")
+
+
+def stops(function, *words):
+    try:
+        function()
+    except SystemExit as stop:
+        return all(w in str(stop) for w in words), str(stop)
+    return False, "no error"
+
+
+d = case_dictionary(case, "system/particleDict")
+check(d.number("dx") == 1e-3, "dx: 1e-3 read as the number 0.001")
+check(np.array_equal(d.vector("regions/water/min"), [0, -9.81]), "(0 -9.81) read as a vector")
+check(np.array_equal(d.vector("regions/water/max"), [1, 2.5e-5]), "[1, 2.5e-5] read as a vector")
+check(np.array_equal(vector("( 1  2 3 )"), [1, 2, 3]), "spaces inside the parentheses")
+ok, message = stops(lambda: d.vector("regions/bad/min"), "particleDict", "regions/bad/min", "(0 x)")
+check(ok, f"(0 x) stops with the file, the key and the value: {message}")
+ok, message = stops(lambda: d.vector("regions/bad/max"), "regions/bad/max", "expected a vector")
+check(ok, f"a number where a vector is expected stops: {message}")
+ok, message = stops(lambda: d.number("regions/water/radius"), "particleDict", "regions/water/radius", "missing")
+check(ok, f"a missing entry stops with the file and the key: {message}")
+check(d.number("hdx", 1.333) == 1.333, "a default for a missing entry")
+ok, message = stops(lambda: case_dictionary(case, "system/broken"), "system/broken", "not valid YAML")
+check(ok, f"a YAML syntax error stops with the file: {message.splitlines()[0]}")
+ok, message = stops(lambda: case_dictionary(case, "system/none"), "system/none", "cannot read")
+check(ok, f"a missing file stops with its name: {message}")
+
+U = case_dictionary(case, "0/U")
+check(np.array_equal(field_value(U, "regions/lid"), [1e-3, 0]), "uniform (1e-3 0)")
+check(np.array_equal(field_value(U, "regions/other"), [2, 3]), "{ uniform: [2, 3] }")
+check(field_value(U, "regions/swirl") is None, "an expression has no single value")
+T = case_dictionary(case, "0/T")
+check(field_value(T, "internalField") == 20.0 and field_value(T, "regions/walls") == 60.0, "uniform 20, uniform 60")
