@@ -2,6 +2,7 @@ marea_module(formats STATIC)
 target_sources(marea_formats PRIVATE
   ParticleFile.cpp
   StateFile.cpp
+  Hdf5.cpp
   VtpWriter.cpp
   PvdCollection.cpp
   TimeName.cpp

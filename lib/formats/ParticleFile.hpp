@@ -1,8 +1,13 @@
 #pragma once
 // constant/particles.h5, the particle "mesh" genParticles writes and the solver starts from.
-// Layout (format "marea-particles-1"): datasets position and normal (N x dimension), mass, h,
-// kind (0 fluid, 1 wall), region, id (N); attributes dimension, dx, hdx, h, format,
-// regionNames, regionKinds, domainMin, domainMax.
+// Layout (format "marea-particles-2", the conventions of formats/Hdf5.hpp): attributes format,
+// dimension, dx, hdx, h; datasets position and normal (N x dimension), mass, kind (0 fluid,
+// 1 wall), region, id (N); regionNames, regionKinds, regionPlacements (one per region:
+// surface or lattice for a wall, lattice or meshNodes for a fluid); domainMin, domainMax,
+// periodic (one per axis). A file of format 1 is refused with the advice to run genParticles
+// again.
+#include "core/ParticleKind.hpp"
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -21,18 +26,26 @@ struct ParticleFileData {
     std::vector<std::int64_t> id;     // N
     std::vector<std::string> regionNames;
     std::vector<std::uint8_t> regionKinds;
-    std::vector<double> domainMin, domainMax; // dimension each
-    std::vector<std::uint8_t> periodic;       // dimension: 1 for a periodic axis (the domain repeats)
+    std::vector<RegionPlacement> regionPlacements; // one per region
+    std::vector<double> domainMin, domainMax;      // dimension each
+    std::vector<std::uint8_t> periodic;            // dimension: 1 for a periodic axis (the domain repeats)
+    std::uint64_t fingerprint = 0;                 // of the contents, set by readParticleFile
     std::size_t size() const { return mass.size(); }
 };
 
-inline constexpr const char* particleFileFormat = "marea-particles-1";
+inline constexpr const char* particleFileFormat = "marea-particles-2";
 
 // Writes <name>.tmp and renames it over <name>, so a reader never sees a half-written file.
 // Arrays of inconsistent sizes are a programming error (std::logic_error); a file that cannot
-// be written (no constant/ folder, no permission, disk full) is an InputError. Either way
+// be written (no constant/ folder, no permission, disk full) is a std::runtime_error naming
+// it and the reason. Either way
 // nothing is left behind.
 void writeParticleFile(const std::filesystem::path& path, const ParticleFileData& data);
+
+// A hash (FNV-1a, 64 bits) of what makes the particles: dimension, dx, h, positions, masses,
+// kinds, regions and ids. A restart state keeps the one it started from, so a particles.h5
+// made again since is noticed. Never 0.
+std::uint64_t particleFingerprint(const ParticleFileData& data);
 
 // A missing, damaged or inconsistent file is an InputError naming constant/particles.h5,
 // the dataset at fault, and whether to run genParticles first or again.

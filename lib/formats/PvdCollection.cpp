@@ -38,25 +38,39 @@ PvdCollection PvdCollection::scan(const std::filesystem::path& caseDir, const st
                                   const std::vector<std::string>& partNames)
 {
     PvdCollection collection(caseDir / (caseName + ".pvd"));
-    for (const auto& [time, name] : listTimeDirectories(caseDir)) {
+    // The part files a folder holds; all empty when none.
+    auto partsIn = [&](const std::filesystem::path& folder) {
         std::vector<std::string> files(partNames.size());
         bool any = false;
         for (std::size_t i = 0; i < partNames.size(); ++i) {
             std::error_code error;
-            if (std::filesystem::is_regular_file(caseDir / name / partNames[i], error)) {
+            if (std::filesystem::is_regular_file(folder / partNames[i], error)) {
                 files[i] = partNames[i];
                 any = true;
             }
         }
-        if (any) collection.add(time, name, files);
+        if (!any) files.clear();
+        return files;
+    };
+    bool hasZero = false;
+    for (const auto& [time, name] : listTimeDirectories(caseDir)) {
+        const auto files = partsIn(caseDir / name);
+        if (files.empty()) continue;
+        collection.add(time, name, files);
+        hasZero = hasZero || time == 0.0;
+    }
+    if (!hasZero) {
+        const auto files = partsIn(caseDir / initialDirectory);
+        if (!files.empty()) collection.add(0.0, "0", files, initialDirectory);
     }
     return collection;
 }
 
-void PvdCollection::add(double time, const std::string& timeName, const std::vector<std::string>& files)
+void PvdCollection::add(double time, const std::string& timeName, const std::vector<std::string>& files,
+                        const std::string& directory)
 {
     remove(timeName);
-    Entry entry{time, timeName, files};
+    Entry entry{time, timeName, files, directory};
     const auto at =
         std::upper_bound(entries_.begin(), entries_.end(), time, [](double t, const Entry& e) { return t < e.time; });
     entries_.insert(at, std::move(entry));
@@ -82,7 +96,8 @@ void PvdCollection::write() const
             // Forward slashes: the path is relative to the .pvd and read by ParaView
             // on any system.
             text << "    <DataSet timestep=\"" << timestep << "\" group=\"\" part=\"" << part << "\" file=\""
-                 << xmlEscaped(entry.timeName + "/" + entry.files[part]) << "\"/>\n";
+                 << xmlEscaped((entry.directory.empty() ? entry.timeName : entry.directory) + "/" + entry.files[part])
+                 << "\"/>\n";
         }
     }
     text << "  </Collection>\n</VTKFile>\n";

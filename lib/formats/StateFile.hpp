@@ -7,7 +7,15 @@
 // deltaT, step, h, dx; datasets position, velocity, normal (N x dimension), mass, density,
 // pressure, temperature (N; absent when the run has no energy equation),
 // transportCorrection (N x dimension, v~ - v; absent without the transport velocity), kind
-// (uint8), region (int32), id (int64), regionNames (strings), regionKinds (uint8, one per name).
+// (uint8), region (int32), id (int64), regionNames (strings), regionKinds (uint8, one per name),
+// regionPlacements (strings, as in particles.h5; absent from older states).
+// For an exact restart also: writeIndex (int64, the write schedule's count of run-time
+// writes; -1 when not kept), particlesFingerprint (uint64, of the constant/particles.h5 the
+// run started from; 0 when unknown), integratorSteps (int64) and, for an integrator that
+// keeps the fields one step back (Verlet), previousVelocity, previousDensity and
+// previousTemperature (absent for the others).
+#include "core/ParticleKind.hpp"
+
 #include <cstdint>
 #include <filesystem>
 #include <span>
@@ -20,6 +28,9 @@ struct StateFileData {
     int dimension = 2;
     double time = 0, deltaT = 0, h = 0, dx = 0;
     std::int64_t step = 0;
+    std::int64_t writeIndex = -1;
+    std::uint64_t particlesFingerprint = 0;
+    std::int64_t integratorSteps = 0;
     std::vector<double> position, velocity, normal;           // N * dimension
     std::vector<double> mass, density, pressure, temperature; // N (temperature may be empty)
     std::vector<double> transportCorrection;                  // N * dimension, or empty
@@ -28,6 +39,8 @@ struct StateFileData {
     std::vector<std::int64_t> id;
     std::vector<std::string> regionNames;
     std::vector<std::uint8_t> regionKinds;
+    std::vector<RegionPlacement> regionPlacements;                              // one per region, or empty (unknown)
+    std::vector<double> previousVelocity, previousDensity, previousTemperature; // empty, or N*dim, N, N
 
     std::size_t size() const { return mass.size(); }
 };
@@ -38,6 +51,9 @@ struct StateFileView {
     int dimension = 2;
     double time = 0, deltaT = 0, h = 0, dx = 0;
     std::int64_t step = 0;
+    std::int64_t writeIndex = -1;
+    std::uint64_t particlesFingerprint = 0;
+    std::int64_t integratorSteps = 0;
     std::span<const double> position, velocity, normal;
     std::span<const double> mass, density, pressure, temperature;
     std::span<const double> transportCorrection; // N * dimension, or empty
@@ -46,6 +62,8 @@ struct StateFileView {
     std::span<const std::int64_t> id;
     std::span<const std::string> regionNames;
     std::span<const std::uint8_t> regionKinds;
+    std::span<const RegionPlacement> regionPlacements;
+    std::span<const double> previousVelocity, previousDensity, previousTemperature; // empty, or N*dim, N, N
 
     std::size_t size() const { return mass.size(); }
 };

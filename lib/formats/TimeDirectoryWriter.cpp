@@ -86,6 +86,30 @@ fs::path TimeDirectoryWriter::write(double time, const std::string& timeName, co
     return target;
 }
 
+void TimeDirectoryWriter::writeInitial(const VtpView& fluid, const VtpView& walls)
+{
+    const fs::path directory = caseDir_ / PvdCollection::initialDirectory;
+    std::error_code error;
+    fs::create_directories(directory, error);
+    if (error) fail(directory, error);
+    for (const auto& [name, view] : {std::pair{fluidFile, &fluid}, std::pair{wallsFile, &walls}}) {
+        const fs::path temporary = directory / (std::string(".") + name + ".tmp");
+        try {
+            writeVtp(temporary, *view, vtpOptions_);
+        } catch (...) {
+            fs::remove(temporary, error);
+            throw;
+        }
+        fs::rename(temporary, directory / name, error);
+        if (error) fail(directory / name, error);
+    }
+    // A 0/ that holds part files of its own is time 0 already.
+    for (const auto& e : collection_.entries())
+        if (e.time == 0.0 && e.directory.empty()) return;
+    collection_.add(0.0, "0", {fluidFile, wallsFile}, PvdCollection::initialDirectory);
+    collection_.write();
+}
+
 void TimeDirectoryWriter::remove(const std::string& timeName)
 {
     const fs::path directory = caseDir_ / timeName;

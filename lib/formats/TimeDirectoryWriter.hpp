@@ -42,6 +42,10 @@ public:
     // when it cannot be written; the case is then as it was, but for the collection.
     std::filesystem::path write(double time, const std::string& timeName, const TimeDirectoryContent& content);
 
+    // The start state of a fresh run, for ParaView: fluid.vtp and walls.vtp in initialState/
+    // (each replaced by one rename), listed in the collection as time 0.
+    void writeInitial(const VtpView& fluid, const VtpView& walls);
+
     // purgeWrite: removes the files this class writes from <timeName>/, the directory itself
     // once empty, and the time from the collection. Other files (the initial fields a user
     // keeps in 0/) stay.

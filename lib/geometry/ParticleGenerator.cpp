@@ -344,6 +344,10 @@ GeneratedParticles generateParticles(const ParticleSettings& s, double rho0)
     for (const auto& r : s.regions) {
         out.regionNames.push_back(r.name);
         out.regionKinds.push_back(static_cast<std::uint8_t>(r.kind));
+        out.regionPlacements.push_back(
+            r.kind == ParticleKind::wall
+                ? (r.wallPlacement == WallPlacement::lattice ? RegionPlacement::lattice : RegionPlacement::surface)
+                : (r.placement == FluidPlacement::meshNodes ? RegionPlacement::meshNodes : RegionPlacement::lattice));
     }
     setDomain(out, s);
     dropPeriodicImages(out, s.dx);

@@ -26,11 +26,13 @@ template <int Dim> std::span<const double> flat(const std::vector<Vector<Dim>>& 
     return {v[begin].data(), (end - begin) * Dim};
 }
 
-std::vector<Region> regionsOf(const std::vector<std::string>& names, const std::vector<std::uint8_t>& kinds)
+std::vector<Region> regionsOf(const std::vector<std::string>& names, const std::vector<std::uint8_t>& kinds,
+                              const std::vector<RegionPlacement>& placements)
 {
     std::vector<Region> regions;
     for (std::size_t r = 0; r < names.size(); ++r)
-        regions.push_back({names[r], r < kinds.size() && kinds[r] == 1 ? ParticleKind::wall : ParticleKind::fluid});
+        regions.push_back({names[r], r < kinds.size() && kinds[r] == 1 ? ParticleKind::wall : ParticleKind::fluid,
+                           r < placements.size() ? placements[r] : RegionPlacement::unknown});
     return regions;
 }
 
@@ -63,7 +65,7 @@ template <int Dim> ParticleSet<Dim> particleSetFromFile(const ParticleFileData& 
     p.pressure.assign(n, 0.0);
     p.id = f.id;
     p.region = f.region;
-    p.regions = regionsOf(f.regionNames, f.regionKinds);
+    p.regions = regionsOf(f.regionNames, f.regionKinds, f.regionPlacements);
     p.fluidCount = countLeadingFluid(f.kind, file);
     p.dx = f.dx;
     p.h = f.h;
@@ -87,7 +89,7 @@ template <int Dim> ParticleSet<Dim> particleSetFromState(const StateFileData& s)
     if (!s.transportCorrection.empty()) p.transportCorrection = unpack<Dim>(s.transportCorrection, n);
     p.id = s.id;
     p.region = s.region;
-    p.regions = regionsOf(s.regionNames, s.regionKinds);
+    p.regions = regionsOf(s.regionNames, s.regionKinds, s.regionPlacements);
     p.fluidCount = countLeadingFluid(s.kind, "state.h5");
     p.dx = s.dx;
     p.h = s.h;
@@ -102,6 +104,7 @@ StateSnapshot<Dim>::StateSnapshot(const ParticleSet<Dim>& p, double time, double
     for (const auto& r : p.regions) {
         regionNames_.push_back(r.name);
         regionKinds_.push_back(r.kind == ParticleKind::wall ? 1 : 0);
+        regionPlacements_.push_back(r.placement);
     }
     StateFileView& s = view_;
     s.dimension = Dim;
@@ -123,6 +126,7 @@ StateSnapshot<Dim>::StateSnapshot(const ParticleSet<Dim>& p, double time, double
     s.id = p.id;
     s.regionNames = regionNames_;
     s.regionKinds = regionKinds_;
+    s.regionPlacements = regionPlacements_;
 }
 
 template <int Dim> VtpView vtpOf(const ParticleSet<Dim>& p, bool fluid)

@@ -22,11 +22,14 @@ public:
     StateSnapshot& operator=(const StateSnapshot&) = delete;
 
     const StateFileView& view() const { return view_; }
+    // For what the set does not hold (the run's records, an integrator's history).
+    StateFileView& view() { return view_; }
 
 private:
     std::vector<std::uint8_t> kind_;
     std::vector<std::string> regionNames_;
     std::vector<std::uint8_t> regionKinds_;
+    std::vector<RegionPlacement> regionPlacements_;
     StateFileView view_;
 };
 

@@ -5,6 +5,7 @@
 // With the transport velocity x moves with v~ = v + dt/2 a_b instead, a_b of the latest rates.
 // Wall particles keep their position and velocity; their density follows continuity and is
 // kept at or above rho0 so a wall never pulls fluid into it (as DualSPHysics does).
+#include "formats/StateFile.hpp"
 #include "time/StepState.hpp"
 
 namespace marea {
@@ -26,6 +27,9 @@ public:
 
     // The state is saved at the start of each step, so a reorder between steps needs nothing.
     template <class Reorder> void permute(Reorder&) {}
+
+    // Each step starts from the particles alone: a restart needs nothing more.
+    void record(StateFileView&) const {}
 
     // The state at the start of the last step, for writing the last good state.
     void restoreStart(ParticleSet<Dim>& p) const { start_.restore(p); }

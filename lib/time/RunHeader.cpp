@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <fmt/ranges.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -45,10 +48,45 @@ const char* wallName(WallModel w)
 
 } // namespace
 
-template <int Dim> void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet<Dim>& particles)
+// Gravity, and the largest speed it can give the fluid, sqrt(2 g H) with H the fluid's extent
+// along g: weak compressibility wants c0 at least ten times that (Monaghan 1994).
+template <int Dim> void printGravity(std::ostream& log, const CaseSetup& setup, const ParticleSet<Dim>& p)
+{
+    double g2 = 0.0;
+    for (const double g : setup.gravity) g2 += g * g;
+    const double g = std::sqrt(g2);
+    const bool given = std::filesystem::exists(setup.caseDir / "constant" / "g");
+    if (g == 0.0) {
+        fmt::print(log, "Gravity     : none{}\n", given ? "" : " (no constant/g: the case has no gravity)");
+        return;
+    }
+    double low = 0.0, high = 0.0;
+    for (std::size_t i = 0; i < p.fluidCount; ++i) {
+        double along = 0.0;
+        for (int d = 0; d < Dim; ++d) along += p.position[i][d] * setup.gravity[static_cast<std::size_t>(d)] / g;
+        low = i == 0 ? along : std::min(low, along);
+        high = i == 0 ? along : std::max(high, along);
+    }
+    const double height = high - low;
+    const double speed = std::sqrt(2.0 * g * height);
+    fmt::print(log,
+               "Gravity     : g = ({}) m/s^2; fluid height along g H = {:.6g} m, sqrt(2 g H) = {:.6g} m/s, "
+               "c0 = {:.3g} sqrt(2 g H)\n",
+               fmt::join(setup.gravity, " "), height, speed, speed > 0.0 ? setup.physics.c0 / speed : 0.0);
+    if (setup.physics.c0 < 10.0 * speed)
+        fmt::print(log,
+                   "Warning     : c0 = {:.6g} m/s is below 10 sqrt(2 g H) = {:.6g} m/s: density may vary by more than "
+                   "1%; raise c0 in constant/physicalProperties\n",
+                   setup.physics.c0, 10.0 * speed);
+}
+
+template <int Dim>
+void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet<Dim>& particles,
+                    const std::string& commandLine)
 {
     const auto& p = particles;
     const auto& s = setup.schemes;
+    if (!commandLine.empty()) fmt::print(log, "Exec        : {}\n", commandLine);
     fmt::print(log, "Case        : {}\n", std::filesystem::absolute(setup.caseDir).lexically_normal().string());
     fmt::print(log, "Threads     : {}\n", omp_get_max_threads());
     fmt::print(log, "Particles   : {} fluid, {} wall ({} in all), {}D\n", p.fluidCount, p.wallCount(), p.size(), Dim);
@@ -56,6 +94,7 @@ template <int Dim> void printRunHeader(std::ostream& log, const CaseSetup& setup
     fmt::print(log, "Fluid       : rho0 = {:.6g} kg/m^3, c0 = {:.6g} m/s, nu = {:.6g} m^2/s, EOS {}\n",
                setup.physics.rho0, setup.physics.c0, setup.physics.nu,
                setup.physics.eos == EquationOfStateType::tait ? "Tait" : "linear (Morris)");
+    printGravity(log, setup, p);
     fmt::print(log, "Formulation : kernel {}, {} density{}, viscosity {}, walls: {}{}\n", s.kernel,
                s.densityEquation == DensityEquation::summation ? "summation" : "continuity",
                s.densityFilter == DensityFilter::none
@@ -78,7 +117,7 @@ template <int Dim> void printRunHeader(std::ostream& log, const CaseSetup& setup
     fmt::print(log, "Integrator  : {}, maxCo {}\n\n", integratorName(s.integrator), setup.control.maxCo);
 }
 
-template void printRunHeader<2>(std::ostream&, const CaseSetup&, const ParticleSet<2>&);
-template void printRunHeader<3>(std::ostream&, const CaseSetup&, const ParticleSet<3>&);
+template void printRunHeader<2>(std::ostream&, const CaseSetup&, const ParticleSet<2>&, const std::string&);
+template void printRunHeader<3>(std::ostream&, const CaseSetup&, const ParticleSet<3>&, const std::string&);
 
 } // namespace marea

@@ -8,6 +8,8 @@
 
 namespace marea {
 
-template <int Dim> void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet<Dim>& particles);
+template <int Dim>
+void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet<Dim>& particles,
+                    const std::string& commandLine);
 
 } // namespace marea

@@ -1,7 +1,6 @@
 #include "time/Simulation.hpp"
 
 #include "formats/TimeName.hpp"
-#include "functionObjects/FunctionObjects.hpp"
 #include "particles/ParticleSetIO.hpp"
 #include "sph/FluidRates.hpp"
 #include "sph/GeneralisedWall.hpp"
@@ -9,11 +8,7 @@
 #include "sph/MlsFilter.hpp"
 #include "sph/ShepardFilter.hpp"
 #include "sph/SummationDensity.hpp"
-#include "time/ControlDictWatcher.hpp"
 #include "time/RunError.hpp"
-#include "time/RunHeader.hpp"
-#include "time/StopSignals.hpp"
-#include "time/WriteSchedule.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -22,7 +17,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <ostream>
 
 namespace marea {
@@ -96,8 +90,8 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
       viscosity_(makeViscosity(setup.schemes.viscosity)), eos_(makeEquationOfState(setup.physics)),
       cells_(domainMin_, domainMax_, std::visit([](const auto& k) { return k.radius(); }, kernel_),
              periodicAxes<Dim>(domain), 2),
-      integrator_(makeIntegrator<Dim>(setup.schemes)), control_(setup.control), time_(startTime), step_(startStep),
-      deltaT_(setup.control.deltaT)
+      integrator_(makeIntegrator<Dim>(setup.schemes)), reorderEvery_(setup.control.reorderEvery), time_(startTime),
+      step_(startStep), deltaT_(setup.control.deltaT)
 {
     const auto& s = setup.schemes;
     const auto& phys = setup.physics;
@@ -130,13 +124,7 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
     if (model_.conduction) {
         model_.conductionScale = 2.0 * *phys.k / *phys.Cv;
     }
-    stepInputs_ = {setup.control.maxCo,
-                   h,
-                   phys.c0,
-                   s.viscosity == ViscosityModel::morris || s.viscosity == ViscosityModel::morrisArtificial ? phys.nu
-                                                                                                            : 0.0,
-                   setup.control.maxDeltaT,
-                   model_.conduction ? *phys.k / (phys.rho0 * *phys.Cv) : 0.0};
+    stepInputs_ = timeStepInputsOf(setup, h);
     rates_.resize(particles_.size());
     walls_.viscousVelocity.assign(particles_.velocity.begin() + static_cast<std::ptrdiff_t>(particles_.fluidCount),
                                   particles_.velocity.end());
@@ -147,8 +135,37 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
                                             particles_.temperature.end());
     if (freshStart && model_.wallContinuity && model_.wallsInSums) initialiseWallDensity();
     updatePressure();
-    // Validated (and their files opened) only once everything else is known to be good.
-    functions_ = makeFunctionObjects<Dim>(setup.control.functions, setup.caseDir, startTime, particles_.regions);
+}
+
+template <int Dim> void Simulation<Dim>::resumeIntegrator(const StateFileData& state)
+{
+    auto* verlet = std::get_if<Verlet<Dim>>(&integrator_);
+    if (verlet == nullptr || state.previousVelocity.size() != particles_.size() * Dim) return;
+    StepState<Dim> previous;
+    previous.velocity.resize(particles_.size());
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+        for (int d = 0; d < Dim; ++d)
+            previous.velocity[i][d] = state.previousVelocity[i * Dim + static_cast<std::size_t>(d)];
+    previous.density = state.previousDensity;
+    previous.temperature = state.previousTemperature;
+    verlet->resume(std::move(previous), state.integratorSteps);
+}
+
+template <int Dim> TimeStepChoice Simulation<Dim>::timeStep(const ControlSettings& control)
+{
+    TimeStepInputs inputs = stepInputs_;
+    inputs.maxCo = control.maxCo;
+    inputs.maxDeltaT = control.maxDeltaT;
+    const TimeStepChoice limit = chooseTimeStep(inputs, maxFluidSpeed(), rates_.maxAcceleration);
+    if (control.adjustTimeStep) {
+        fixedOver_.reset();
+        return limit;
+    }
+    if (control.deltaT > limit.deltaT)
+        fixedOver_ = limit;
+    else
+        fixedOver_.reset();
+    return {control.deltaT, "deltaT"};
 }
 
 template <int Dim> void Simulation<Dim>::updatePressure()
@@ -233,12 +250,17 @@ template <int Dim> void Simulation<Dim>::checkParticles() const
             x += fmt::format("{}{:.6g}", d ? " " : "", p.position[i][d]);
             v += fmt::format("{}{:.6g}", d ? " " : "", p.velocity[i][d]);
         }
-        throw RunError(fmt::format(
-            "particle {} {} at time {:.6g}: position ({}), velocity ({}), density {:.6g}\n"
-            "    hint: {}",
-            p.id[i], isFinite ? "left the domain" : "has a value that is not finite", time_, x, v, p.density[i],
-            isFinite ? "check the walls enclose the fluid, or widen 'domain' in system/particleDict"
-                     : "the run became unstable: lower maxCo in system/controlDict, or add artificial viscosity"));
+        // A fixed step above the limits is the likeliest cause, whatever the symptom.
+        const std::string hint =
+            fixedOver_ ? fmt::format("deltaT {:.6g} s in system/controlDict is {:.3g} times the {} limit {:.6g} s "
+                                     "(adjustTimeStep no): lower deltaT, or set adjustTimeStep yes",
+                                     deltaT_, deltaT_ / fixedOver_->deltaT, fixedOver_->criterion, fixedOver_->deltaT)
+            : isFinite ? "check the walls enclose the fluid, or widen 'domain' in system/particleDict"
+                       : "the run became unstable: lower maxCo in system/controlDict, or add artificial viscosity";
+        throw RunError(fmt::format("particle {} {} at time {:.6g}: position ({}), velocity ({}), density {:.6g}\n"
+                                   "    hint: {}",
+                                   p.id[i], isFinite ? "left the domain" : "has a value that is not finite", time_, x,
+                                   v, p.density[i], hint));
     }
 }
 
@@ -286,29 +308,17 @@ template <int Dim> double Simulation<Dim>::maxFluidSpeed() const
     return std::sqrt(speed2);
 }
 
-template <int Dim> void Simulation<Dim>::write(std::ostream& log)
+template <int Dim>
+void Simulation<Dim>::writeState(TimeDirectoryWriter& writer, const std::string& timeName, const StateRecord& record)
 {
     const PhaseTimer timer(phases_.output);
-    const std::string name = timeName(time_, control_.timePrecision);
-    const StateSnapshot<Dim> state(particles_, time_, deltaT_, step_);
-    const TimeDirectoryContent content{vtpOf(particles_, true), vtpOf(particles_, false), state.view()};
-    try {
-        writer_->write(time_, name, content);
-    } catch (const std::runtime_error& e) {
-        throw std::runtime_error(fmt::format(
-            "{}\n    hint: the run stopped at time {:.9g}, after the last complete write; check that the case "
-            "folder is writable, has room, and holds no file named like a time ({}); then restart with "
-            "startFrom latestTime",
-            e.what(), time_, name));
-    }
-    ++writes_;
-    lastWrittenTime_ = time_;
-    fmt::print(log, "    Writing time {}\n", name);
-    const int keep = control_.purgeWrite;
-    if (keep > 0) {
-        const auto& entries = writer_->collection().entries();
-        while (static_cast<int>(entries.size()) > keep) writer_->remove(entries.front().timeName);
-    }
+    StateSnapshot<Dim> state(particles_, time_, deltaT_, step_);
+    StateFileView& view = state.view();
+    view.writeIndex = record.writeIndex;
+    view.particlesFingerprint = record.particlesFingerprint;
+    std::visit([&](const auto& integrator) { integrator.record(view); }, integrator_);
+    const TimeDirectoryContent content{vtpOf(particles_, true), vtpOf(particles_, false), view};
+    writer.write(time_, timeName, content);
 }
 
 // Between steps, from the cell list of the last evaluation (same positions): particles,
@@ -328,7 +338,8 @@ template <int Dim> void Simulation<Dim>::reorderParticles()
 
 template <int Dim> void Simulation<Dim>::advance(double dt)
 {
-    if (control_.reorderEvery > 0 && step_ % control_.reorderEvery == 0) reorderParticles();
+    if (reorderEvery_ > 0 && step_ % reorderEvery_ == 0) reorderParticles();
+    deltaT_ = dt;
     std::visit(
         [&](auto& integrator) {
             integrator.step(particles_, dt, setup_.physics.rho0, rates_, [&](RateFields<Dim>& r) { evaluateRates(r); });
@@ -351,98 +362,14 @@ template <int Dim> void Simulation<Dim>::advance(double dt)
     checkParticles();
 }
 
-// A step that failed leaves the particles as they were before it, written as the last good
+// A step that failed leaves the particles as they were before it, for writing the last good
 // state, so the user can look at what went wrong and restart from just before it.
-template <int Dim> void Simulation<Dim>::writeLastGoodState(double time, long long step, std::ostream& log)
+template <int Dim> void Simulation<Dim>::restoreStepStart(double time, long long step)
 {
     std::visit([&](const auto& integrator) { integrator.restoreStart(particles_); }, integrator_);
     time_ = time;
     step_ = step;
     updatePressure();
-    fmt::print(log, "\n    the step from time {:.9g} failed: writing the state before it\n", time);
-    write(log);
-}
-
-template <int Dim> RunSummary Simulation<Dim>::run(std::ostream& log)
-{
-    const auto wallStart = Clock::now();
-    printRunHeader(log, setup_, particles_);
-    writer_.emplace(setup_.caseDir, setup_.caseName);
-    std::optional<WriteSchedule> schedule;
-    schedule.emplace(control_, time_, 0.0);
-    const auto controlOverrides = setup_.overrides.find("system/controlDict");
-    ControlDictWatcher watcher(setup_.caseDir, controlOverrides == setup_.overrides.end() ? std::vector<Override>{}
-                                                                                          : controlOverrides->second);
-    const StopSignals signals;
-    evaluateRates(rates_);
-
-    for (auto& f : functions_) f->execute(particles_, time_, step_);
-    fmt::print(log, "Starting time loop\n\n");
-    double lastReport = -1.0;
-    const double startTime = time_;
-    const long long firstStep = step_;
-    const char* stopReason = nullptr;
-    bool writeAtStop = control_.stopAt != StopAt::noWriteNow;
-    if (control_.stopAt != StopAt::endTime) stopReason = "stopAt in system/controlDict";
-
-    while (!stopReason && time_ < control_.endTime - 1e-9 * std::max(control_.endTime - startTime, 1e-300)) {
-        if (control_.adjustTimeStep) {
-            const TimeStepChoice choice = chooseTimeStep(stepInputs_, maxFluidSpeed(), rates_.maxAcceleration);
-            deltaT_ = choice.deltaT;
-            criterion_ = choice.criterion;
-        }
-        const double dt = schedule->limit(time_, deltaT_);
-        const double timeBefore = time_;
-        const long long stepBefore = step_;
-        try {
-            advance(dt);
-        } catch (const RunError&) {
-            writeLastGoodState(timeBefore, stepBefore, log);
-            throw;
-        }
-        // Land exactly on the end and write times the step was shortened to reach.
-        if (std::fabs(time_ - control_.endTime) <= 1e-9 * dt) time_ = control_.endTime;
-        const double nextWrite = schedule->nextWriteTime();
-        if (std::fabs(time_ - nextWrite) <= 1e-9 * control_.writeInterval) time_ = nextWrite;
-        for (auto& f : functions_) f->execute(particles_, time_, step_);
-
-        const double clock = secondsSince(wallStart);
-        const bool writeNow = schedule->due(time_, step_, clock);
-        if (writeNow || clock - lastReport >= 1.0) {
-            lastReport = clock;
-            const double done = (time_ - startTime) / (control_.endTime - startTime);
-            const double left = done > 0.0 ? clock * (1.0 - done) / done : 0.0;
-            fmt::print(log, "Time = {:.6g}  step {}  deltaT = {:.3e} ({})  {:.1f}%  about {:.0f} s left\n", time_,
-                       step_, dt, criterion_, 100.0 * done, left);
-            fmt::print(log, "    ExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", clock, clock);
-        }
-        if (writeNow) write(log);
-        if (StopSignals::requested()) stopReason = StopSignals::signal() == SIGINT ? "SIGINT" : "SIGTERM";
-        if (control_.runTimeModifiable) {
-            if (auto changed = watcher.poll(clock, log)) {
-                control_ = *changed;
-                schedule.emplace(control_, time_, clock);
-                stepInputs_.maxCo = control_.maxCo;
-                stepInputs_.maxDeltaT = control_.maxDeltaT;
-                if (control_.stopAt != StopAt::endTime) {
-                    stopReason = "stopAt in system/controlDict";
-                    writeAtStop = control_.stopAt == StopAt::writeNow;
-                }
-            }
-        }
-        log.flush();
-    }
-    if (writeAtStop && lastWrittenTime_ != time_ && (time_ > startTime || control_.stopAt == StopAt::writeNow))
-        write(log);
-
-    for (auto& f : functions_) f->finish();
-    RunSummary summary{time_, step_ - firstStep, writes_, secondsSince(wallStart), phases_};
-    if (stopReason) fmt::print(log, "\nStopped at time {:.9g} on {} (the last state is written)\n", time_, stopReason);
-    fmt::print(log, "\nExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", summary.wallSeconds, summary.wallSeconds);
-    fmt::print(log, "{} steps, {:.3g} particle-steps/s\n\nEnd\n", summary.steps,
-               static_cast<double>(summary.steps) * static_cast<double>(particles_.size()) /
-                   std::max(summary.wallSeconds, 1e-9));
-    return summary;
 }
 
 template <int Dim> RunSummary Simulation<Dim>::runSteps(long long steps)
@@ -450,18 +377,16 @@ template <int Dim> RunSummary Simulation<Dim>::runSteps(long long steps)
     const auto wallStart = Clock::now();
     phases_ = {};
     evaluateRates(rates_);
-    for (long long k = 0; k < steps; ++k) {
-        if (control_.adjustTimeStep)
-            deltaT_ = chooseTimeStep(stepInputs_, maxFluidSpeed(), rates_.maxAcceleration).deltaT;
-        advance(deltaT_);
-    }
+    for (long long k = 0; k < steps; ++k) advance(timeStep(setup_.control).deltaT);
     return {time_, steps, 0, secondsSince(wallStart), phases_};
 }
 
 template <int Dim> void Simulation<Dim>::writeTime(std::ostream& log)
 {
     if (!writer_) writer_.emplace(setup_.caseDir, setup_.caseName);
-    write(log);
+    const std::string name = timeName(time_, setup_.control.timePrecision);
+    writeState(*writer_, name, {});
+    fmt::print(log, "    Writing time {}\n", name);
 }
 
 template class Simulation<2>;

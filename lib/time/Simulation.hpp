@@ -1,10 +1,10 @@
 #pragma once
-// The WCSPH run of one case: the time loop, the formulation chosen once at start, the
-// writing of time directories. Applications only build it and call run().
+// The WCSPH state of one case and how it advances: the formulation chosen once at start,
+// the rates, one time step, the writing of the current state. When to step, write and stop
+// is RunTime's (time/RunTime.hpp).
 #include "case/CaseSetup.hpp"
 #include "formats/TimeDirectoryWriter.hpp"
 #include "formulation/EquationOfStateChoice.hpp"
-#include "functionObjects/FunctionObject.hpp"
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 #include "particles/Reordering.hpp"
@@ -55,6 +55,12 @@ private:
     std::chrono::steady_clock::time_point start_;
 };
 
+// What a state.h5 keeps beyond the particles, for an exact restart (see StateFile.hpp).
+struct StateRecord {
+    long long writeIndex = -1;
+    std::uint64_t particlesFingerprint = 0;
+};
+
 template <int Dim> class Simulation {
 public:
     // freshStart: particles come from particles.h5 and take the initial fields of 0/;
@@ -62,7 +68,35 @@ public:
     Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, const DomainBounds& domain, double startTime,
                long long startStep, bool freshStart);
 
-    RunSummary run(std::ostream& log);
+    // A restart: the integrator takes up the history state.h5 kept (Verlet's fields one step
+    // back and its step count), so that it goes on as if the run had not stopped.
+    void resumeIntegrator(const StateFileData& state);
+
+    // The rates of the current state, which the first step starts from.
+    void evaluateStartRates() { evaluateRates(rates_); }
+
+    // The time step the state allows under `control` (fixed deltaT, or the smallest of the
+    // limits) and the criterion that set it; remembers the limits for the failure hint.
+    TimeStepChoice timeStep(const ControlSettings& control);
+
+    // One step of dt; throws RunError when a particle left the domain or a value is not finite.
+    void advance(double dt);
+
+    // After a failed step: the particles as they were before it, at that time and step.
+    void restoreStepStart(double time, long long step);
+
+    // Puts the clock exactly on a time the step was shortened to reach (an end or write time).
+    void landOn(double time) { time_ = time; }
+    // system/controlDict's reorderEvery, which may change during the run.
+    void setReorderEvery(int steps) { reorderEvery_ = steps; }
+
+    double time() const { return time_; }
+    long long step() const { return step_; }
+    const ParticleSet<Dim>& particles() const { return particles_; }
+    const PhaseSeconds& phases() const { return phases_; }
+
+    // Writes the current state as the time directory `timeName`.
+    void writeState(TimeDirectoryWriter& writer, const std::string& timeName, const StateRecord& record);
 
     // For benchmarks: `steps` time steps from the current state with no output, no function
     // objects and no log. The phase times count from the call.
@@ -71,19 +105,14 @@ public:
     // Writes the current state as a time directory (for timing the output).
     void writeTime(std::ostream& log);
 
-    const ParticleSet<Dim>& particles() const { return particles_; }
-
 private:
-    void advance(double dt);
     void reorderParticles();
-    void writeLastGoodState(double time, long long step, std::ostream& log);
     void evaluateRates(RateFields<Dim>& rates);
     void updatePressure();
     void initialiseWallDensity();
     void checkParticles() const;
     void buildCells();
     double maxFluidSpeed() const;
-    void write(std::ostream& log);
 
     const CaseSetup& setup_;
     ParticleSet<Dim> particles_;
@@ -96,19 +125,16 @@ private:
     RateFields<Dim> rates_;
     std::variant<PredictorCorrector<Dim>, Symplectic<Dim>, Verlet<Dim>> integrator_;
     TimeStepInputs stepInputs_;
-    ControlSettings control_; // may change during the run (runTimeModifiable)
+    int reorderEvery_;
     PhaseSeconds phases_;
     Reordering<Dim> reordering_;
     std::vector<double> scratch_;
     WallFields<Dim> walls_;
     double time_;
     long long step_;
-    double deltaT_;
-    const char* criterion_ = "deltaT";
-    std::optional<TimeDirectoryWriter> writer_;
-    std::vector<std::unique_ptr<FunctionObject<Dim>>> functions_;
-    int writes_ = 0;
-    double lastWrittenTime_ = -1.0;
+    double deltaT_;                             // the last step's
+    std::optional<TimeStepChoice> fixedOver_;   // the limit a fixed deltaT exceeds, for the failure hint
+    std::optional<TimeDirectoryWriter> writer_; // writeTime's
 };
 
 } // namespace marea

@@ -5,6 +5,7 @@
 //   rho^{n+1} = rho^n (2 - eps)/(2 + eps),  eps = -D^{n+1/2}/rho^{n+1/2} dt.
 // Second order and time reversible; one rate evaluation inside the step. With the transport
 // velocity each half drift adds v~ - v = dt/2 a_b of the latest rates.
+#include "formats/StateFile.hpp"
 #include "time/StepState.hpp"
 
 namespace marea {
@@ -44,6 +45,9 @@ public:
 
     // The state is saved at the start of each step, so a reorder between steps needs nothing.
     template <class Reorder> void permute(Reorder&) {}
+
+    // Each step starts from the particles alone: a restart needs nothing more.
+    void record(StateFileView&) const {}
 
     // The state at the start of the last step, for writing the last good state.
     void restoreStart(ParticleSet<Dim>& p) const

@@ -3,6 +3,8 @@
 // criterion 0.25 sqrt(h/|a|max) (Monaghan 1992) and the viscous criterion 0.125 h^2/nu
 // (Morris, Fox & Zhu 1997), and with heat conduction 0.125 h^2/alpha, alpha = k/(rho0 Cv)
 // (Cleary & Monaghan 1999). The log names the criterion that limited the step.
+#include "case/CaseSetup.hpp"
+
 #include <cmath>
 
 namespace marea {
@@ -16,6 +18,11 @@ struct TimeStepInputs {
     double maxCo, h, c0, nu, maxDeltaT;
     double diffusivity = 0.0; // thermal, k/(rho0 Cv); 0 without conduction
 };
+
+// The limits of a case with smoothing length h, as the solver applies them (the viscous one
+// with the Morris viscosity only, the conduction one with heat conduction only); wcsph and
+// checkCase both take them from here.
+TimeStepInputs timeStepInputsOf(const CaseSetup& setup, double h);
 
 inline TimeStepChoice chooseTimeStep(const TimeStepInputs& in, double maxSpeed, double maxAcceleration)
 {

@@ -5,6 +5,7 @@
 // and every `correctEvery` steps a first-order step v^{n+1} = v^n + dt a^n (rho alike)
 // that keeps the two interleaved solutions from drifting apart. With the transport velocity
 // x also moves with v~ - v = dt/2 a_b^n.
+#include "formats/StateFile.hpp"
 #include "time/StepState.hpp"
 
 namespace marea {
@@ -40,7 +41,7 @@ public:
     template <class Reorder> void permute(Reorder& reorder)
     {
         if (previous_.velocity.empty()) return;
-        reorder.permute(previous_.position);
+        if (!previous_.position.empty()) reorder.permute(previous_.position); // absent after a restart
         reorder.permute(previous_.velocity);
         reorder.permute(previous_.density);
         if (!previous_.temperature.empty()) reorder.permute(previous_.temperature);
@@ -51,6 +52,25 @@ public:
     void restoreStart(ParticleSet<Dim>& p) const
     {
         previous_.restore(p);
+    }
+
+    // For state.h5: the fields one step back and the step count, which the next steps use.
+    void record(StateFileView& state) const
+    {
+        static_assert(sizeof(Vector<Dim>) == Dim * sizeof(double));
+        state.integratorSteps = steps_;
+        if (previous_.velocity.empty()) return;
+        state.previousVelocity = {previous_.velocity.front().data(), previous_.velocity.size() * Dim};
+        state.previousDensity = previous_.density;
+        state.previousTemperature = previous_.temperature;
+    }
+
+    // A restart: takes up what record() kept (positions are not needed: only the velocity,
+    // density and temperature are advanced from one step back).
+    void resume(StepState<Dim> previous, long long steps)
+    {
+        previous_ = std::move(previous);
+        steps_ = steps;
     }
 
 private:

@@ -30,7 +30,7 @@ def prepare(source, name):
     shutil.rmtree(dst, ignore_errors=True)
     shutil.copytree(src, dst, ignore=shutil.ignore_patterns("log.*", "[1-9]*", "0.*", "*.pvd",
                                                             "particles.h5", "particles.vtp",
-                                                            "postProcessing"))
+                                                            "postProcessing", "initialState"))
     return dst
 
 

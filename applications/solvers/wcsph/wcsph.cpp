@@ -1,6 +1,7 @@
 // wcsph: the weakly compressible SPH solver. Reads the case, starts from the particles of
 // genParticles and the initial fields of 0/ (or from a written time), runs to endTime.
-// Exit status: 0 done, 1 bad input, 2 the run failed (unstable, particle lost), 3 I/O error.
+// Exit status: 0 done (or nothing to do: already at endTime), 1 bad input, 2 the run failed (unstable, particle lost),
+// 3 I/O error.
 #include "case/CaseSetup.hpp"
 #include "case/CommandLine.hpp"
 #include "core/InputError.hpp"
@@ -10,14 +11,19 @@
 #include "formulation/InitialConditions.hpp"
 #include "particles/ParticleSetIO.hpp"
 #include "time/RunError.hpp"
+#include "time/RunTime.hpp"
 #include "time/Simulation.hpp"
+#include "time/StartTime.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <string>
 #include <utility>
 
 namespace fs = std::filesystem;
@@ -31,30 +37,6 @@ struct Options {
     int threads = 0;
 };
 
-struct StartPoint {
-    bool fresh = true;
-    double time = 0.0;
-    fs::path state;
-};
-
-StartPoint chooseStart(const CaseSetup& setup)
-{
-    if (setup.control.startFrom == StartFrom::latestTime) {
-        const auto latest = latestTime(setup.caseDir);
-        if (latest && fs::exists(setup.caseDir / latest->second / "state.h5") && latest->first > 0.0)
-            return {false, latest->first, setup.caseDir / latest->second / "state.h5"};
-        return {};
-    }
-    if (setup.control.startTime == 0.0) return {};
-    for (const auto& [t, name] : listTimeDirectories(setup.caseDir))
-        if (std::fabs(t - setup.control.startTime) <= 1e-9 * std::max(1.0, t) &&
-            fs::exists(setup.caseDir / name / "state.h5"))
-            return {false, t, setup.caseDir / name / "state.h5"};
-    throw InputError("system/controlDict", 0, "startTime",
-                     fmt::format("no written time {} with a state.h5 to start from", setup.control.startTime),
-                     "use startTime 0, startFrom latestTime, or a time listed by 'ls'");
-}
-
 template <int Dim> Vector<Dim> gravityVector(const std::vector<double>& g)
 {
     Vector<Dim> v;
@@ -62,31 +44,57 @@ template <int Dim> Vector<Dim> gravityVector(const std::vector<double>& g)
     return v;
 }
 
-template <int Dim> int runCase(const CaseSetup& setup, ParticleFileData file)
+template <int Dim> int runCase(const CaseSetup& setup, ParticleFileData file, const std::string& commandLine)
 {
     const DomainBounds domain{file.domainMin, file.domainMax, file.periodic};
     const StartPoint start = chooseStart(setup);
-    if (start.time >= setup.control.endTime)
-        throw InputError("system/controlDict", 0, "endTime",
-                         fmt::format("the run starts at {} (latest written time), which is not before endTime {}",
-                                     start.time, setup.control.endTime),
-                         "raise endTime to run further, or remove later time directories");
     ParticleSet<Dim> particles;
+    std::optional<StateFileData> state;
+    RunStart from{start.fresh, -1, file.fingerprint, commandLine};
+    double startTime = 0.0;
     long long step = 0;
     if (start.fresh) {
         particles = particleSetFromFile<Dim>(file);
         applyInitialFields(particles, InitialFieldSet{setup.U, setup.p, setup.T}, makeEquationOfState(setup.physics),
                            gravityVector<Dim>(setup.gravity));
     } else {
-        const StateFileData state = readStateFile(start.state);
-        particles = particleSetFromState<Dim>(state);
-        step = state.step;
+        state = readStartState(start, file);
+        // The exact time the state stores: the directory's name is that time rounded.
+        startTime = state->time;
+        step = state->step;
+        from.writeIndex = state->writeIndex;
+        if (startTime >= setup.control.endTime - 1e-12 * std::fabs(setup.control.endTime)) {
+            // As OpenFOAM's solvers: a run already at its end has nothing to do, and that is no error.
+            fmt::print("The latest state ({}/, time {:.9g}) is not before endTime {}: nothing to do\n"
+                       "    (raise endTime in system/controlDict to run further)\n\nEnd\n",
+                       start.timeName, startTime, setup.control.endTime);
+            return 0;
+        }
+        particles = particleSetFromState<Dim>(*state);
         std::cout << "Restarting from " << start.state.string() << "\n";
     }
     file = ParticleFileData{}; // the particles hold all of it now: free its memory for the run
-    Simulation<Dim> simulation(setup, std::move(particles), domain, start.time, step, start.fresh);
-    simulation.run(std::cout);
+    Simulation<Dim> simulation(setup, std::move(particles), domain, startTime, step, start.fresh);
+    if (state) {
+        simulation.resumeIntegrator(*state);
+        state.reset();
+    }
+    RunTime<Dim> runTime(setup, simulation, from, std::cout);
+    while (runTime.loop()) runTime.step();
+    runTime.end();
     return 0;
+}
+
+// OpenFOAM's Exec line: the command as typed, quoted where a word needs it.
+std::string commandLineOf(int argc, char** argv)
+{
+    std::string line;
+    for (int i = 0; i < argc; ++i) {
+        const std::string word = argv[i];
+        const bool quote = word.empty() || word.find_first_of(" \t'\"$") != std::string::npos;
+        line += (i ? " " : "") + (quote ? "'" + word + "'" : word);
+    }
+    return line;
 }
 
 void printBanner()
@@ -126,8 +134,9 @@ int main(int argc, char** argv)
         const fs::path particlesPath = options.caseDir / "constant" / "particles.h5";
         ParticleFileData file = readParticleFile(particlesPath);
         const CaseSetup setup = readCase(options.caseDir, file.dimension, overrides);
-        if (file.dimension == 3) return runCase<3>(setup, std::move(file));
-        return runCase<2>(setup, std::move(file));
+        const std::string commandLine = commandLineOf(argc, argv);
+        if (file.dimension == 3) return runCase<3>(setup, std::move(file), commandLine);
+        return runCase<2>(setup, std::move(file), commandLine);
     } catch (const InputError& e) {
         std::cerr << "\n--> marea error: " << e.what() << "\n";
         return 1;

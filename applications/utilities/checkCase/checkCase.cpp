@@ -11,6 +11,7 @@
 #include "formats/TimeName.hpp"
 #include "functionObjects/FunctionObjects.hpp"
 #include "geometry/ParticleGenerator.hpp"
+#include "time/StartTime.hpp"
 #include "time/TimeStepControl.hpp"
 
 #include <CLI/CLI.hpp>
@@ -34,48 +35,23 @@ namespace {
 // real figure depends on the kernel, the neighbour count and the machine.
 constexpr double particleStepsPerSecondPerCore = 2e6;
 
-struct StartPoint {
+// The start wcsph would take (time/StartTime.hpp), its state read through and checked against
+// the particles, so that a damaged or stale restart file is found here rather than by the run.
+struct Start {
     double time = 0.0;
     std::string from = "0";
 };
 
-// The same choice wcsph makes (latestTime: the newest write with a state.h5), and the state
-// file read through, so that a damaged restart file is found here rather than by the run.
-StartPoint startPoint(const marea::CaseSetup& setup, int dimension)
+Start startOf(const marea::CaseSetup& setup, const marea::ParticleFileData& file, bool generated)
 {
-    StartPoint start{setup.control.startTime, setup.control.startTime == 0.0 ? "0" : ""};
-    std::optional<marea::TimeDirectory> restart;
-    if (setup.control.startFrom == marea::StartFrom::latestTime) {
-        const auto latest = marea::latestTime(setup.caseDir);
-        if (latest && latest->first > 0.0 && fs::exists(setup.caseDir / latest->second / "state.h5"))
-            restart = latest;
-        else
-            start = {};
-    } else if (setup.control.startTime != 0.0) {
-        for (const auto& entry : marea::listTimeDirectories(setup.caseDir))
-            if (std::fabs(entry.first - setup.control.startTime) <= 1e-9 * std::max(1.0, entry.first) &&
-                fs::exists(setup.caseDir / entry.second / "state.h5"))
-                restart = entry;
-        if (!restart)
-            throw InputError("system/controlDict", 0, "startTime",
-                             fmt::format("no written time {} with a state.h5 to start from", setup.control.startTime),
-                             "use startTime 0, startFrom latestTime, or a time listed by listTimes");
-    }
-    if (restart) {
-        const marea::StateFileData state = marea::readStateFile(setup.caseDir / restart->second / "state.h5");
-        if (state.dimension != dimension)
-            throw InputError(
-                restart->second + "/state.h5", 0, "dimension",
-                fmt::format("the state is {}-D but constant/particles.h5 is {}-D", state.dimension, dimension),
-                "remove the time directories of the old run (listTimes -rm) or run genParticles again");
-        start = {restart->first, restart->second};
-    }
-    if (start.time >= setup.control.endTime)
-        throw InputError("system/controlDict", 0, "endTime",
-                         fmt::format("the run would start at {} (time {}), which is not before endTime {}", start.time,
-                                     start.from, setup.control.endTime),
-                         "raise endTime to run further, or remove later time directories (listTimes -rm)");
-    return start;
+    const marea::StartPoint start = marea::chooseStart(setup);
+    if (start.fresh) return {};
+    if (!generated)
+        throw InputError("constant/particles.h5", 0, "",
+                         "the case restarts from " + start.timeName + "/ but has no particle file",
+                         "run genParticles, or remove the time directories to start over (listTimes -rm)");
+    const marea::StateFileData state = marea::readStartState(start, file);
+    return {state.time, start.timeName};
 }
 
 // A particle file made from an older particleDict is not the case the dictionaries describe.
@@ -155,21 +131,32 @@ void check(const fs::path& caseDir, const std::vector<std::string>& sets)
     const double h = file.h > 0.0 ? file.h : settings.h();
     double gravity = 0.0;
     for (const double g : setup.gravity) gravity += g * g;
-    const bool morris = setup.schemes.viscosity == marea::ViscosityModel::morris ||
-                        setup.schemes.viscosity == marea::ViscosityModel::morrisArtificial;
-    const marea::TimeStepChoice estimate = marea::chooseTimeStep(
-        {c.maxCo, h, setup.physics.c0, morris ? setup.physics.nu : 0.0, c.maxDeltaT}, 0.0, std::sqrt(gravity));
+    // The limits the solver applies, at rest with gravity as the only acceleration.
+    const marea::TimeStepInputs limits = marea::timeStepInputsOf(setup, h);
+    const marea::TimeStepChoice estimate = marea::chooseTimeStep(limits, 0.0, std::sqrt(gravity));
     const double dt = c.adjustTimeStep ? estimate.deltaT : c.deltaT;
     fmt::print("dimension {}, dx = {}, h = {}, c0 = {} m/s, rho0 = {}\n", file.dimension, file.dx, h, setup.physics.c0,
                setup.physics.rho0);
     fmt::print("Time step: maxCo h / c0 = {:.4g} s", c.maxCo * h / setup.physics.c0);
-    if (morris) fmt::print(", viscous 0.125 h^2 / nu = {:.4g} s", 0.125 * h * h / setup.physics.nu);
+    if (limits.nu > 0.0) fmt::print(", viscous 0.125 h^2 / nu = {:.4g} s", 0.125 * h * h / limits.nu);
+    if (limits.diffusivity > 0.0)
+        fmt::print(", conduction 0.125 h^2 / alpha = {:.4g} s", 0.125 * h * h / limits.diffusivity);
     if (c.adjustTimeStep)
         fmt::print("\n    first step {:.4g} s (limited by {}; adjusted as the run goes)\n", dt, estimate.criterion);
+    else if (c.deltaT > estimate.deltaT)
+        fmt::print("\n    fixed deltaT {:.4g} s (adjustTimeStep off) is {:.3g} times the {} limit {:.4g} s: the run "
+                   "may become unstable\n",
+                   dt, dt / estimate.deltaT, estimate.criterion, estimate.deltaT);
     else
         fmt::print("\n    fixed deltaT {:.4g} s (adjustTimeStep off)\n", dt);
 
-    const StartPoint start = startPoint(setup, file.dimension);
+    const Start start = startOf(setup, file, generated);
+    if (start.time >= c.endTime - 1e-12 * std::fabs(c.endTime)) {
+        fmt::print("Run: the state of {}/ (time {:.9g}) is not before endTime {}: wcsph has nothing to do\n\n",
+                   start.from, start.time, c.endTime);
+        fmt::print("The case is good.\n");
+        return;
+    }
     const double span = c.endTime - start.time;
     const double steps = std::ceil(span / dt);
     const double cores = std::max(1u, std::thread::hardware_concurrency());

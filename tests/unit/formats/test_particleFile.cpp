@@ -45,6 +45,7 @@ marea::ParticleFileData makeData(int dim, std::size_t fluid, std::size_t walls)
     }
     d.regionNames = {"water", "a tank with a long name"};
     d.regionKinds = {0, 1};
+    d.regionPlacements = {marea::RegionPlacement::lattice, marea::RegionPlacement::surface};
     d.domainMin.assign(static_cast<std::size_t>(dim), -0.1);
     d.domainMax.assign(static_cast<std::size_t>(dim), 4.1);
     return d;
@@ -64,6 +65,7 @@ void expectSame(const marea::ParticleFileData& a, const marea::ParticleFileData&
     EXPECT_EQ(a.id, b.id);
     EXPECT_EQ(a.regionNames, b.regionNames);
     EXPECT_EQ(a.regionKinds, b.regionKinds);
+    EXPECT_EQ(a.regionPlacements, b.regionPlacements);
     EXPECT_EQ(a.domainMin, b.domainMin);
     EXPECT_EQ(a.domainMax, b.domainMax);
 }
@@ -154,11 +156,19 @@ TEST(ParticleFile, InconsistentDatasetSizesNameTheDataset)
     EXPECT_NE(e.problem().find("15"), std::string::npos) << e.what();
 }
 
-TEST(ParticleFile, UnwritableFolderIsAnInputErrorAndLeavesNothing)
+TEST(ParticleFile, UnwritableFolderIsAWriteErrorNamingTheFileAndLeavesNothing)
 {
     const fs::path dir = freshCase("unwritable");
     const fs::path file = dir / "noSuchFolder" / "particles.h5";
-    EXPECT_THROW(marea::writeParticleFile(file, makeData(2, 3, 1)), marea::InputError);
+    try {
+        marea::writeParticleFile(file, makeData(2, 3, 1));
+        ADD_FAILURE() << "expected a write error";
+    } catch (const marea::InputError& e) {
+        ADD_FAILURE() << "a write failure is no input error: " << e.what();
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("cannot write"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("particles.h5"), std::string::npos) << e.what();
+    }
     EXPECT_FALSE(fs::exists(file));
     EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
 }
@@ -170,4 +180,58 @@ TEST(ParticleFile, InconsistentDataIsRefusedBeforeWriting)
     data.position.pop_back();
     EXPECT_THROW(marea::writeParticleFile(file, data), std::logic_error);
     EXPECT_FALSE(fs::exists(file));
+}
+
+TEST(ParticleFile, FollowsTheOneConventionOfMareaFiles)
+{
+    const fs::path file = freshCase("convention") / "constant" / "particles.h5";
+    marea::writeParticleFile(file, makeData(2, 3, 1));
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    // No per-particle h (the file has one h); arrays are datasets, scalars attributes.
+    EXPECT_EQ(H5Lexists(f, "h", H5P_DEFAULT), 0);
+    for (const char* set : {"regionNames", "regionKinds", "regionPlacements", "domainMin", "domainMax", "periodic"})
+        EXPECT_GT(H5Lexists(f, set, H5P_DEFAULT), 0) << set;
+    EXPECT_GT(H5Aexists(f, "h"), 0);
+    const hid_t names = H5Dopen2(f, "regionNames", H5P_DEFAULT);
+    const hid_t type = H5Dget_type(names);
+    EXPECT_EQ(H5Tget_strpad(type), H5T_STR_NULLPAD);
+    H5Tclose(type);
+    H5Dclose(names);
+    H5Fclose(f);
+}
+
+TEST(ParticleFile, AnOlderFormatSaysRunGenParticlesAgain)
+{
+    const fs::path file = freshCase("older") / "constant" / "particles.h5";
+    marea::writeParticleFile(file, makeData(2, 3, 1));
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(H5Adelete(f, "format"), 0);
+    const std::string old = "marea-particles-1";
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, old.size());
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t attr = H5Acreate2(f, "format", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(attr, type, old.data());
+    H5Aclose(attr);
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Fclose(f);
+    const marea::InputError e = inputErrorOf([&] { marea::readParticleFile(file); });
+    EXPECT_EQ(e.key(), "format");
+    EXPECT_NE(e.hint().find("run genParticles again"), std::string::npos) << e.what();
+}
+
+TEST(ParticleFile, FingerprintFollowsTheParticles)
+{
+    const fs::path file = freshCase("fingerprint") / "constant" / "particles.h5";
+    marea::ParticleFileData data = makeData(2, 3, 1);
+    marea::writeParticleFile(file, data);
+    const std::uint64_t first = marea::readParticleFile(file).fingerprint;
+    EXPECT_EQ(first, marea::particleFingerprint(data));
+    data.dx *= 1.0 + 1e-15;
+    EXPECT_NE(marea::particleFingerprint(data), first);
+    data = makeData(2, 3, 1);
+    data.position[3] = std::nextafter(data.position[3], 1.0);
+    EXPECT_NE(marea::particleFingerprint(data), first);
 }

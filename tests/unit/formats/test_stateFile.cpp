@@ -47,12 +47,23 @@ marea::StateFileData makeState(int dim, std::size_t n, bool withOptional)
         s.density.push_back(1000.0 + std::sqrt(x));
         s.pressure.push_back(i == 1 ? std::numeric_limits<double>::denorm_min() : -x / 3.0);
         if (withOptional) s.temperature.push_back(293.15 + x / 9.0);
+        if (withOptional) {
+            for (int c = 0; c < dim; ++c) s.previousVelocity.push_back(std::sin(x * 0.7 + c) * 1e-3);
+            s.previousDensity.push_back(1000.0 - std::sqrt(x) / 3.0);
+            s.previousTemperature.push_back(293.15 - x / 7.0);
+        }
         s.kind.push_back(static_cast<std::uint8_t>(i % 2));
         s.region.push_back(static_cast<std::int32_t>(i % 2));
         s.id.push_back(static_cast<std::int64_t>(n - i) * 1'000'000'007);
     }
     s.regionNames = {"water", "tank walls"};
     s.regionKinds = {0, 1};
+    if (withOptional) {
+        s.writeIndex = 47;
+        s.particlesFingerprint = 0xfedcba9876543210ULL;
+        s.integratorSteps = 1234;
+        s.regionPlacements = {marea::RegionPlacement::lattice, marea::RegionPlacement::surface};
+    }
     return s;
 }
 
@@ -84,6 +95,13 @@ void expectSame(const marea::StateFileData& a, const marea::StateFileData& b)
     EXPECT_EQ(a.id, b.id);
     EXPECT_EQ(a.regionNames, b.regionNames);
     EXPECT_EQ(a.regionKinds, b.regionKinds);
+    EXPECT_EQ(a.regionPlacements, b.regionPlacements);
+    EXPECT_EQ(a.writeIndex, b.writeIndex);
+    EXPECT_EQ(a.particlesFingerprint, b.particlesFingerprint);
+    EXPECT_EQ(a.integratorSteps, b.integratorSteps);
+    EXPECT_TRUE(sameBits(a.previousVelocity, b.previousVelocity));
+    EXPECT_TRUE(sameBits(a.previousDensity, b.previousDensity));
+    EXPECT_TRUE(sameBits(a.previousTemperature, b.previousTemperature));
 }
 
 template <typename T> void replaceDataset(const fs::path& file, const char* name, hid_t type, std::vector<T> values)

@@ -1,0 +1,199 @@
+#include "time/RunTime.hpp"
+
+#include "formats/TimeName.hpp"
+#include "functionObjects/FunctionObjects.hpp"
+#include "particles/ParticleSetIO.hpp"
+#include "time/RunError.hpp"
+#include "time/RunHeader.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <cmath>
+#include <csignal>
+#include <ctime>
+#include <ostream>
+
+namespace marea {
+
+namespace {
+
+std::vector<Override> controlOverrides(const CaseSetup& setup)
+{
+    const auto it = setup.overrides.find("system/controlDict");
+    return it == setup.overrides.end() ? std::vector<Override>{} : it->second;
+}
+
+} // namespace
+
+double cpuSeconds()
+{
+    return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
+template <int Dim>
+RunTime<Dim>::RunTime(const CaseSetup& setup, Simulation<Dim>& simulation, const RunStart& start, std::ostream& log)
+    : setup_(setup), simulation_(simulation), log_(log), start_(start), control_(setup.control),
+      writer_(setup.caseDir, setup.caseName), watcher_(setup.caseDir, controlOverrides(setup)),
+      wallStart_(std::chrono::steady_clock::now()), startTime_(simulation.time()), firstStep_(simulation.step())
+{
+    // Validated (and their files opened) only once everything else is known to be good.
+    functions_ =
+        makeFunctionObjects<Dim>(setup.control.functions, setup.caseDir, startTime_, simulation.particles().regions);
+    printRunHeader(log_, setup_, simulation_.particles(), start_.commandLine);
+    schedule_.emplace(control_, startTime_, 0.0, start_.writeIndex);
+    writeAtStop_ = control_.stopAt != StopAt::noWriteNow;
+    if (control_.stopAt != StopAt::endTime) stopReason_ = "stopAt in system/controlDict";
+}
+
+template <int Dim> double RunTime<Dim>::clockSeconds() const
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
+}
+
+template <int Dim> void RunTime<Dim>::start()
+{
+    started_ = true;
+    simulation_.evaluateStartRates();
+    if (start_.fresh) {
+        // ParaView shows the start as time 0, from files kept apart from the inputs of 0/.
+        const auto& p = simulation_.particles();
+        writer_.writeInitial(vtpOf(p, true), vtpOf(p, false));
+    }
+    for (auto& f : functions_) f->execute(simulation_.particles(), simulation_.time(), simulation_.step());
+    warnFixedStep();
+    fmt::print(log_, "Starting time loop\n\n");
+}
+
+// A fixed step above the limits is how a run blows up without a word: say so at the start.
+template <int Dim> void RunTime<Dim>::warnFixedStep()
+{
+    if (control_.adjustTimeStep) return;
+    ControlSettings adjusted = control_;
+    adjusted.adjustTimeStep = true;
+    const TimeStepChoice limit = simulation_.timeStep(adjusted);
+    if (control_.deltaT > limit.deltaT)
+        fmt::print(log_,
+                   "Warning: deltaT {:.6g} s (system/controlDict, adjustTimeStep no) is {:.3g} times the {} limit "
+                   "{:.6g} s at the start: the run may become unstable; lower deltaT or set adjustTimeStep yes\n\n",
+                   control_.deltaT, control_.deltaT / limit.deltaT, limit.criterion, limit.deltaT);
+}
+
+template <int Dim> bool RunTime<Dim>::loop()
+{
+    if (!started_) start();
+    if (stopReason_) return false;
+    const double t = simulation_.time();
+    const double stop = schedule_->stopTime();
+    return t < stop - 1e-9 * std::max(stop - startTime_, 1e-300);
+}
+
+template <int Dim> void RunTime<Dim>::step()
+{
+    const TimeStepChoice choice = simulation_.timeStep(control_);
+    criterion_ = choice.criterion;
+    const double dt = schedule_->limit(simulation_.time(), choice.deltaT);
+    const double timeBefore = simulation_.time();
+    const long long stepBefore = simulation_.step();
+    try {
+        simulation_.advance(dt);
+    } catch (const RunError&) {
+        // The state before the failed step, for looking at what went wrong and restarting.
+        simulation_.restoreStepStart(timeBefore, stepBefore);
+        fmt::print(log_, "\n    the step from time {:.9g} failed: writing the state before it\n", timeBefore);
+        write();
+        throw;
+    }
+    // Land exactly on the end and write times the step was shortened to reach.
+    const double stop = schedule_->stopTime();
+    if (std::fabs(simulation_.time() - stop) <= 1e-9 * dt) simulation_.landOn(stop);
+    const double nextWrite = schedule_->nextWriteTime();
+    if (std::fabs(simulation_.time() - nextWrite) <= 1e-9 * control_.writeInterval) simulation_.landOn(nextWrite);
+    for (auto& f : functions_) f->execute(simulation_.particles(), simulation_.time(), simulation_.step());
+
+    const double clock = clockSeconds();
+    const bool writeNow = schedule_->due(simulation_.time(), simulation_.step(), clock);
+    if (writeNow || clock - lastReport_ >= 1.0) {
+        lastReport_ = clock;
+        report(dt);
+    }
+    if (writeNow) write();
+    if (StopSignals::requested()) stopReason_ = StopSignals::signal() == SIGINT ? "SIGINT" : "SIGTERM";
+    if (control_.runTimeModifiable) {
+        if (auto changed = watcher_.poll(clock, log_)) {
+            control_ = *changed;
+            schedule_.emplace(control_, simulation_.time(), clock);
+            simulation_.setReorderEvery(control_.reorderEvery);
+            if (control_.stopAt != StopAt::endTime) {
+                stopReason_ = "stopAt in system/controlDict";
+                writeAtStop_ = control_.stopAt == StopAt::writeNow;
+            }
+        }
+    }
+    log_.flush();
+}
+
+template <int Dim> void RunTime<Dim>::report(double dt)
+{
+    const double clock = clockSeconds();
+    const double t = simulation_.time();
+    const double done = (t - startTime_) / (schedule_->stopTime() - startTime_);
+    const double left = done > 0.0 ? clock * (1.0 - done) / done : 0.0;
+    fmt::print(log_, "Time = {:.6g}  step {}  deltaT = {:.3e} ({})  {:.1f}%  about {:.0f} s left\n", t,
+               simulation_.step(), dt, criterion_, 100.0 * done, left);
+    fmt::print(log_, "    ExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", cpuSeconds(), clock);
+}
+
+template <int Dim> void RunTime<Dim>::write()
+{
+    const double t = simulation_.time();
+    const std::string name = timeName(t, control_.timePrecision);
+    try {
+        simulation_.writeState(writer_, name, {schedule_->index(), start_.particlesFingerprint});
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(fmt::format(
+            "{}\n    hint: the run stopped at time {:.9g}, after the last complete write; check that the case "
+            "folder is writable, has room, and holds no file named like a time ({}); then restart with "
+            "startFrom latestTime",
+            e.what(), t, name));
+    }
+    ++writes_;
+    lastWrittenTime_ = t;
+    fmt::print(log_, "    Writing time {}\n", name);
+    purge();
+}
+
+// purgeWrite: only the newest N time directories stay (the initial state is not one).
+template <int Dim> void RunTime<Dim>::purge()
+{
+    const int keep = control_.purgeWrite;
+    if (keep <= 0) return;
+    for (;;) {
+        std::vector<std::string> written;
+        for (const auto& e : writer_.collection().entries())
+            if (e.directory.empty()) written.push_back(e.timeName);
+        if (static_cast<int>(written.size()) <= keep) return;
+        writer_.remove(written.front());
+    }
+}
+
+template <int Dim> RunSummary RunTime<Dim>::end()
+{
+    if (!started_) start();
+    const double t = simulation_.time();
+    if (writeAtStop_ && lastWrittenTime_ != t && (t > startTime_ || control_.stopAt == StopAt::writeNow)) write();
+    for (auto& f : functions_) f->finish();
+    const double wall = clockSeconds();
+    RunSummary summary{t, simulation_.step() - firstStep_, writes_, wall, simulation_.phases()};
+    if (stopReason_) fmt::print(log_, "\nStopped at time {:.9g} on {} (the last state is written)\n", t, stopReason_);
+    fmt::print(log_, "\nExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", cpuSeconds(), wall);
+    fmt::print(log_, "{} steps, {:.3g} particle-steps/s\n\nEnd\n", summary.steps,
+               static_cast<double>(summary.steps) * static_cast<double>(simulation_.particles().size()) /
+                   std::max(wall, 1e-9));
+    return summary;
+}
+
+template class RunTime<2>;
+template class RunTime<3>;
+
+} // namespace marea

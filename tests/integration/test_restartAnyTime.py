@@ -1,0 +1,66 @@
+"""Restart bit for bit from any write time, for each integrator: a short dam break with many
+writes (writeInterval 0.002, whose multiples 0.018, 0.026, 0.036 are not the doubles their
+names read as) is run straight to the end, then resumed from several of its write times with
+the later times removed; each resumed run ends on the straight run's final state.h5 bit for
+bit (sorted by id; particles are reordered every 7 steps). A run to endTime 0.026 ends on the
+straight run's 0.026 write bit for bit."""
+import os
+import shutil
+
+import numpy as np
+from mareaCase import WORK_DIR, check, prepare, read_state, run, time_directories
+
+FIELDS = ["position", "velocity", "density", "pressure"]
+END = "0.04"
+RESTARTS = ["0.01", "0.018", "0.026", "0.036"]
+COMMON = ["-set", "controlDict/writeInterval=0.002", "-set", "controlDict/reorderEvery=7"]
+
+
+def sorted_state(path):
+    state = read_state(path)
+    order = np.argsort(state["id"])
+    return state, {field: state[field][order] for field in FIELDS}
+
+
+def same_state(a, b, label):
+    (sa, fa), (sb, fb) = a, b
+    for field in FIELDS:
+        check(np.array_equal(fa[field], fb[field]), f"{label}: {field} identical bit for bit")
+    check(sa["step"] == sb["step"] and sa["time"] == sb["time"],
+          f"{label}: same step ({sa['step']}, {sb['step']}) and time ({sa['time']!r}, {sb['time']!r})")
+
+
+def resumed_copy(straight, name, restart):
+    """A copy of the straight run's case without the times after `restart`."""
+    case = os.path.join(WORK_DIR, name)
+    shutil.rmtree(case, ignore_errors=True)
+    shutil.copytree(straight, case, ignore=shutil.ignore_patterns("postProcessing", "*.pvd", "log.*"))
+    for t in time_directories(case):
+        if float(t) > float(restart):
+            shutil.rmtree(os.path.join(case, t))
+    return case
+
+
+for integrator in ("predictorCorrector", "symplectic", "verlet"):
+    scheme = ["-set", f"sphSchemes/integrator/type={integrator}"]
+    straight = prepare("tutorials/damBreak", f"restartAny_{integrator}")
+    run("genParticles", straight)
+    run("wcsph", straight, "-set", f"controlDict/endTime={END}", *COMMON, *scheme)
+    times = time_directories(straight)
+    check(times[-1] == END and all(t in times for t in RESTARTS), f"{integrator}: writes {times}")
+    final = sorted_state(f"{straight}/{END}/state.h5")
+    for restart in RESTARTS:
+        case = resumed_copy(straight, f"restartAny_{integrator}_{restart}", restart)
+        log = run("wcsph", case, "-set", f"controlDict/endTime={END}", *COMMON, *scheme)
+        check(f"Restarting from {case}/{restart}/state.h5" in log, f"{integrator}: resumes from {restart}")
+        same_state(final, sorted_state(f"{case}/{END}/state.h5"), f"{integrator}, resumed from {restart}")
+
+    if integrator == "predictorCorrector":
+        shorter = prepare("tutorials/damBreak", "restartAny_endTime")
+        run("genParticles", shorter)
+        run("wcsph", shorter, "-set", "controlDict/endTime=0.026", *COMMON, *scheme)
+        same_state(sorted_state(f"{straight}/0.026/state.h5"), sorted_state(f"{shorter}/0.026/state.h5"),
+                   "a run to endTime 0.026 against the 0.026 write of a longer run")
+        # Nothing to do is no error: the case is at its end.
+        log = run("wcsph", shorter, "-set", "controlDict/endTime=0.026", *COMMON, *scheme)
+        check("nothing to do" in log, "a run already at endTime says there is nothing to do and exits 0")

@@ -1,0 +1,2 @@
+marea_add_unit_test(test_writeSchedule test_writeSchedule.cpp)
+marea_add_unit_test(test_startTime test_startTime.cpp)
