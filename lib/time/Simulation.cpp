@@ -161,6 +161,7 @@ template <int Dim> TimeStepChoice Simulation<Dim>::timeStep(const ControlSetting
         fixedOver_.reset();
         return limit;
     }
+    fixedDeltaT_ = control.deltaT;
     if (control.deltaT > limit.deltaT)
         fixedOver_ = limit;
     else
@@ -254,7 +255,8 @@ template <int Dim> void Simulation<Dim>::checkParticles() const
         const std::string hint =
             fixedOver_ ? fmt::format("deltaT {:.6g} s in system/controlDict is {:.3g} times the {} limit {:.6g} s "
                                      "(adjustTimeStep no): lower deltaT, or set adjustTimeStep yes",
-                                     deltaT_, deltaT_ / fixedOver_->deltaT, fixedOver_->criterion, fixedOver_->deltaT)
+                                     fixedDeltaT_, fixedDeltaT_ / fixedOver_->deltaT, fixedOver_->criterion,
+                                     fixedOver_->deltaT)
             : isFinite ? "check the walls enclose the fluid, or widen 'domain' in system/particleDict"
                        : "the run became unstable: lower maxCo in system/controlDict, or add artificial viscosity";
         throw RunError(fmt::format("particle {} {} at time {:.6g}: position ({}), velocity ({}), density {:.6g}\n"

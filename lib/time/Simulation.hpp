@@ -134,6 +134,7 @@ private:
     long long step_;
     double deltaT_;                             // the last step's
     std::optional<TimeStepChoice> fixedOver_;   // the limit a fixed deltaT exceeds, for the failure hint
+    double fixedDeltaT_ = 0.0;                  // that deltaT, as system/controlDict gives it
     std::optional<TimeDirectoryWriter> writer_; // writeTime's
 };
 

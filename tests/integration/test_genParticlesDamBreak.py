@@ -17,3 +17,8 @@ check(np.allclose(np.linalg.norm(p["normal"][wall], axis=1), 1.0), "wall normals
 inward = np.einsum("ij,ij->i", p["normal"][wall], np.array([2.0, 2.0]) - x[wall])
 check((inward > 0).all(), "wall normals point into the tank")
 check("1682" in output and "936" in output, "counts per region printed")
+placements = {n.decode(): pl.decode() for n, pl, k in zip(p["regionNames"], p["regionPlacements"], p["regionKinds"])}
+kinds = dict(zip([n.decode() for n in p["regionNames"]], p["regionKinds"]))
+check(all(placements[n] == ("surface" if kinds[n] == 1 else "lattice") for n in placements),
+      f"particles.h5 keeps each region's placement (walls on their surface, fluid on the lattice): {placements}")
+check("h" not in p or np.ndim(p["h"]) == 0, "no per-particle h dataset (one h for the file)")

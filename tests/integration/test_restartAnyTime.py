@@ -3,12 +3,13 @@ writes (writeInterval 0.002, whose multiples 0.018, 0.026, 0.036 are not the dou
 names read as) is run straight to the end, then resumed from several of its write times with
 the later times removed; each resumed run ends on the straight run's final state.h5 bit for
 bit (sorted by id; particles are reordered every 7 steps). A run to endTime 0.026 ends on the
-straight run's 0.026 write bit for bit."""
+straight run's 0.026 write bit for bit. Also: the start state at time 0 of the .pvd, a stale
+state refused after a new genParticles, a fixed deltaT above the limits named."""
 import os
 import shutil
 
 import numpy as np
-from mareaCase import WORK_DIR, check, prepare, read_state, run, time_directories
+from mareaCase import WORK_DIR, check, edit, prepare, read_pvd, read_state, run, time_directories
 
 FIELDS = ["position", "velocity", "density", "pressure"]
 END = "0.04"
@@ -64,3 +65,26 @@ for integrator in ("predictorCorrector", "symplectic", "verlet"):
         # Nothing to do is no error: the case is at its end.
         log = run("wcsph", shorter, "-set", "controlDict/endTime=0.026", *COMMON, *scheme)
         check("nothing to do" in log, "a run already at endTime says there is nothing to do and exits 0")
+
+        # ParaView sees the start as time 0, from initialState/ (not 0/, the inputs), also after
+        # the restarts above.
+        for c in (straight, case):
+            name = os.path.basename(c)
+            entries = read_pvd(f"{c}/{name}.pvd")
+            check(("0", "0", "initialState/fluid.vtp") in entries and os.path.isfile(f"{c}/initialState/fluid.vtp"),
+                  f"{name}: the .pvd lists the start state at time 0 from initialState/")
+        check(not os.path.exists(f"{straight}/0/fluid.vtp"), "nothing written into the inputs of 0/")
+
+        # New particles (another dx) make the old state stale: refused, with how to start over.
+        edit(f"{shorter}/system/particleDict", "dx:        0.0342", "dx:        0.04")
+        run("genParticles", shorter)
+        log = run("wcsph", shorter, "-set", "controlDict/endTime=0.04", *COMMON, expect=1)
+        check("other particles" in log and "startFrom startTime" in log, "a stale state is refused with a way out")
+
+        # A fixed deltaT far above the limits: warned at the start, named in the failure.
+        fixed = prepare("tutorials/damBreak", "restartAny_fixedDeltaT")
+        run("genParticles", fixed)
+        log = run("wcsph", fixed, "-set", "controlDict/endTime=0.2", "-set", "controlDict/adjustTimeStep=no",
+                  "-set", "controlDict/deltaT=0.04", expect=2)
+        check("Warning: deltaT 0.04 s" in log and "hint: deltaT 0.04 s in system/controlDict" in log,
+              "a fixed deltaT above the acoustic limit is named at the start and in the failure hint")
