@@ -23,6 +23,8 @@ for t in times:
     check(abs(state["time"] - float(t)) < 1e-12, f"{t}/state.h5 holds time {t}")
     check(len(state["mass"]) == 1682 + 936, "state.h5 holds every particle")
 pvd = read_pvd(f"{case}/damBreakShort.pvd")
-expected = [(t, part, f"{t}/{name}") for t in times for part, name in (("0", "fluid.vtp"), ("1", "walls.vtp"))]
-check(sorted(pvd) == sorted(expected), f"the .pvd lists every time with both parts: {pvd}")
+parts = (("0", "fluid.vtp"), ("1", "walls.vtp"))
+expected = [(t, part, f"{t}/{name}") for t in times for part, name in parts]
+expected += [("0", part, f"initialState/{name}") for part, name in parts]  # the start, apart from 0/
+check(sorted(pvd) == sorted(expected), f"the .pvd lists the start and every time with both parts: {pvd}")
 check(not [d for d in os.listdir(case) if d.endswith(".writing")], "no temporary directory left")

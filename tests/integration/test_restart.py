@@ -39,4 +39,4 @@ run("wcsph", purged, "-set", "controlDict/endTime=0.3", "-set", "controlDict/pur
 times = time_directories(purged)
 check(times == ["0.25", "0.3"], f"purgeWrite 2 keeps the newest two: {times}")
 listed = sorted({t for t, _, _ in read_pvd(f"{purged}/purgeWrite.pvd")})
-check(listed == ["0.25", "0.3"], f"the .pvd lists only them: {listed}")
+check(listed == ["0", "0.25", "0.3"], f"the .pvd lists only them and the start state: {listed}")
