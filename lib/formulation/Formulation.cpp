@@ -45,9 +45,9 @@ std::vector<std::pair<std::string, std::string>> Formulation<Dim>::describe() co
 }
 
 template <int Dim>
-Formulation<Dim> makeFormulation(const CaseSetup& setup, double dx, double h)
+Formulation<Dim> makeFormulation(const CaseSetup& setup, double dx, double h, const std::vector<Region>& regions)
 {
-    Formulation<Dim> f{readSchemeModels(setup.schemes.dict, modelContextOf(setup, Dim, dx, h)),
+    Formulation<Dim> f{readSchemeModels(setup.schemes.dict, modelContextOf(setup, Dim, dx, h, regions)),
                        makeKernel<Dim>("cubicSpline", h),
                        makeEquationOfState(setup.physics),
                        {}};
@@ -66,7 +66,7 @@ Formulation<Dim> makeFormulation(const CaseSetup& setup, double dx, double h)
 
 template struct Formulation<2>;
 template struct Formulation<3>;
-template Formulation<2> makeFormulation<2>(const CaseSetup&, double, double);
-template Formulation<3> makeFormulation<3>(const CaseSetup&, double, double);
+template Formulation<2> makeFormulation<2>(const CaseSetup&, double, double, const std::vector<Region>&);
+template Formulation<3> makeFormulation<3>(const CaseSetup&, double, double, const std::vector<Region>&);
 
 } // namespace marea

@@ -22,15 +22,6 @@ struct Formulation {
     AnyEquationOfState eos;
     PairTerms<Dim> terms;
 
-    // The stability limits the models set on the time step (infinite where none).
-    double viscousTimeStepLimit() const
-    {
-        return std::visit([](const auto& m) { return m.maxTimeStep(); }, models.viscosity);
-    }
-    double conductionTimeStepLimit() const
-    {
-        return std::visit([](const auto& m) { return m.maxTimeStep(); }, models.energy);
-    }
     double kernelRadius() const
     {
         return std::visit([](const auto& k) { return k.radius(); }, kernel);
@@ -42,9 +33,9 @@ struct Formulation {
     std::vector<std::pair<std::string, std::string>> describe() const;
 };
 
-// The formulation of a case for particles of spacing dx and smoothing length h; the models read
-// their entries here, so a bad one stops the run before anything is written.
+// The formulation of a case for particles of spacing dx and smoothing length h made in regions;
+// the models read their entries here, so a bad one stops the run before anything is written.
 template <int Dim>
-Formulation<Dim> makeFormulation(const CaseSetup& setup, double dx, double h);
+Formulation<Dim> makeFormulation(const CaseSetup& setup, double dx, double h, const std::vector<Region>& regions = {});
 
 } // namespace marea

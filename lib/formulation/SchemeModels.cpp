@@ -42,10 +42,10 @@ SchemeModels readSchemeModels(const Dictionary& dict, const ModelContext& contex
         xsph->allowOnly({"epsilon"});
         s.xsphEpsilon = xsph->getNumber("epsilon", Range::between(0.0, 1.0));
     }
-    // Where the walls' particles are decides the default wall temperature of conduction: the
-    // generalised wall needs lattice rows behind the wall surface.
+    // Where the walls' particles are decides the default wall temperature of conduction; where
+    // particles.h5 does not say, the generalised wall needs lattice rows behind the wall surface.
     ModelContext energyContext = context;
-    energyContext.latticeWalls = context.latticeWalls || std::holds_alternative<GeneralisedWalls>(s.walls);
+    if (!energyContext.latticeWalls) energyContext.latticeWalls = std::holds_alternative<GeneralisedWalls>(s.walls);
     s.energy = EnergyModels::read(dict.optionalSubDict("energy"), NoEnergy::name, energyContext);
     if (dict.has("transportVelocity")) s.backgroundPressure = readTransportVelocity(dict, s.summationDensity);
     // The integrator is read with the time loop (time/IntegratorRegistry.hpp); its sub-dictionary
@@ -53,7 +53,8 @@ SchemeModels readSchemeModels(const Dictionary& dict, const ModelContext& contex
     return s;
 }
 
-ModelContext modelContextOf(const CaseSetup& setup, int dimension, double dx, double h)
+ModelContext modelContextOf(const CaseSetup& setup, int dimension, double dx, double h,
+                            const std::vector<Region>& regions)
 {
     const PhysicalProperties& phys = setup.physics;
     ModelContext c;
@@ -69,6 +70,10 @@ ModelContext modelContextOf(const CaseSetup& setup, int dimension, double dx, do
     const bool tait = phys.eos == EquationOfStateType::tait;
     c.eosB = tait ? phys.c0 * phys.c0 * phys.rho0 / phys.gamma : phys.c0 * phys.c0 * phys.rho0;
     c.eosGamma = tait ? phys.gamma : 1.0;
+    for (const Region& r : regions) {
+        if (r.kind != ParticleKind::wall || r.placement == RegionPlacement::unknown) continue;
+        c.latticeWalls = c.latticeWalls.value_or(false) || r.placement == RegionPlacement::lattice;
+    }
     return c;
 }
 

@@ -3,6 +3,7 @@
 // own entries) and checked as a whole before anything runs.
 #include "case/CaseSetup.hpp"
 #include "case/Dictionary.hpp"
+#include "core/ParticleKind.hpp"
 #include "formulation/Registries.hpp"
 #include "sph/ModelContext.hpp"
 
@@ -22,13 +23,24 @@ struct SchemeModels {
     // Transport-velocity formulation (Adami, Hu & Adams 2013): the background pressure p_b that
     // keeps the particles evenly spread; 0 switches the formulation off.
     double backgroundPressure = 0.0;
+
+    // The stability limits the models set on the time step (infinite where they set none).
+    double viscousTimeStepLimit() const
+    {
+        return std::visit([](const auto& m) { return m.maxTimeStep(); }, viscosity);
+    }
+    double conductionTimeStepLimit() const
+    {
+        return std::visit([](const auto& m) { return m.maxTimeStep(); }, energy);
+    }
 };
 
 // sphSchemes as the models it names; context gives them the case's numbers.
 SchemeModels readSchemeModels(const Dictionary& sphSchemes, const ModelContext& context);
 
 // The numbers the models may need: the case's physical properties, the particles' spacing and
-// smoothing length.
-ModelContext modelContextOf(const CaseSetup& setup, int dimension, double dx, double h);
+// smoothing length, and where genParticles placed the wall regions.
+ModelContext modelContextOf(const CaseSetup& setup, int dimension, double dx, double h,
+                            const std::vector<Region>& regions = {});
 
 } // namespace marea

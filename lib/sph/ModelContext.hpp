@@ -14,7 +14,9 @@ struct ModelContext {
     double nu = 0.0;                  // kinematic viscosity; 0 when constant/physicalProperties gives none
     std::optional<double> Cv, k;      // specific heat and conductivity, for the energy equation
     bool hasTemperatureField = false; // 0/T exists
-    bool latticeWalls = false;        // the walls are lattice rows behind the wall surface (else on it)
+    // The walls are lattice rows behind the wall surface (else particles on it); unknown for
+    // particles.h5 files that do not store the placement.
+    std::optional<bool> latticeWalls;
     // The equation of state's P = B ((rho/rho0)^gamma - 1) (gamma 1, B = c0^2 rho0 for the linear one),
     // for the hydrostatic density differences of Fourtakas' diffusion.
     double eosB = 1.0, eosGamma = 1.0;

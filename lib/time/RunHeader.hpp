@@ -11,9 +11,11 @@
 
 namespace marea {
 
-// formulation: one (label, description) line per choice of the formulation (Formulation::describe).
+// commandLine: the Exec line; formulation: one (label, description) line per choice of the
+// formulation (Formulation::describe).
 template <int Dim>
 void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet<Dim>& particles,
+                    const std::string& commandLine,
                     const std::vector<std::pair<std::string, std::string>>& formulation);
 
 } // namespace marea

@@ -3,6 +3,9 @@
 // criterion 0.25 sqrt(h/|a|max) (Monaghan 1992) and the limits the models set: the viscous
 // 0.125 h^2/nu (Morris, Fox & Zhu 1997) and, with heat conduction, 0.125 h^2/alpha,
 // alpha = k/(rho0 Cv) (Cleary & Monaghan 1999). The log names the criterion that limited the step.
+#include "case/CaseSetup.hpp"
+#include "formulation/SchemeModels.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -18,6 +21,10 @@ struct TimeStepInputs {
     double viscousLimit = std::numeric_limits<double>::infinity();    // of the viscosity model
     double conductionLimit = std::numeric_limits<double>::infinity(); // of the energy model
 };
+
+// The limits of a case with smoothing length h and the formulation's models, as the solver
+// applies them; wcsph and checkCase both take them from here.
+TimeStepInputs timeStepInputsOf(const CaseSetup& setup, double h, const SchemeModels& models);
 
 inline TimeStepChoice chooseTimeStep(const TimeStepInputs& in, double maxSpeed, double maxAcceleration)
 {

@@ -54,8 +54,8 @@ struct HeatConduction {
             throw InputError("0/T", 0, "", "heat conduction needs an initial temperature field 0/T",
                              "write 0/T with internalField: uniform 20, and the wall temperatures under regions");
         HeatConduction m;
-        m.mirroredWalls =
-            e.choice("wallTemperature", {"mirrored", "fixed"}, c.latticeWalls ? "mirrored" : "fixed") == "mirrored";
+        m.mirroredWalls = e.choice("wallTemperature", {"mirrored", "fixed"},
+                                   c.latticeWalls.value_or(false) ? "mirrored" : "fixed") == "mirrored";
         m.k = *c.k;
         m.Cv = *c.Cv;
         m.rho0 = c.rho0;
