@@ -48,7 +48,10 @@ public:
     // Sorts the particles into cells; returns the index of the first particle outside the
     // grid, if any (the grid is left unusable then: the caller stops the run).
     // The positions are kept by reference for forEachNeighbour: they must outlive the queries.
-    std::optional<std::size_t> build(const std::vector<Vector<Dim>>& x)
+    // With ids, the particles of a cell are in id order, so every neighbour sum is taken in an
+    // order fixed by cell and id: the same whatever the array order (reordering) and, with a
+    // domain decomposition, whatever the process owns a particle. Without, in index order.
+    std::optional<std::size_t> build(const std::vector<Vector<Dim>>& x, const std::vector<std::int64_t>* ids = nullptr)
     {
         positions_ = &x;
         const std::size_t n = x.size();
@@ -78,6 +81,7 @@ public:
         cellStart_[static_cast<std::size_t>(cellCount_)] = static_cast<std::uint32_t>(n);
         for (std::size_t i = n; i-- > 0;)
             sorted_[--cellStart_[static_cast<std::size_t>(cellOf_[i])]] = static_cast<std::uint32_t>(i);
+        if (ids) sortCellsBy(*ids);
         return std::nullopt;
     }
 
@@ -118,7 +122,7 @@ public:
     // point (r < radius; the particle at point itself included, with r = 0), where
     // rij = point - (x_j + shift) runs from the nearest image of j to the point. Every neighbour
     // loop of the solver goes through here, so the cut-off and the periodic images are decided in
-    // one place. The order is the cells' order, and within a cell the build's order.
+    // one place. The order is the cells' order, and within a cell the build's (id order).
     template <class F>
     void forEachNeighbour(const Vector<Dim>& point, F&& f) const
     {
@@ -162,6 +166,26 @@ public:
     }
 
 private:
+    // Each cell's particles by key: an insertion sort, since a cell holds a few particles and,
+    // after a reordering by cell, they are already in order.
+    void sortCellsBy(const std::vector<std::int64_t>& key)
+    {
+        const std::ptrdiff_t cells = static_cast<std::ptrdiff_t>(cellCount_);
+        std::uint32_t* const sorted = sorted_.data();
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t c = 0; c < cells; ++c) {
+            const std::uint32_t begin = cellStart_[static_cast<std::size_t>(c)];
+            const std::uint32_t end = cellStart_[static_cast<std::size_t>(c) + 1];
+            for (std::uint32_t k = begin + 1; k < end; ++k) {
+                const std::uint32_t particle = sorted[k];
+                const std::int64_t id = key[particle];
+                std::uint32_t m = k;
+                for (; m > begin && key[sorted[m - 1]] > id; --m) sorted[m] = sorted[m - 1];
+                sorted[m] = particle;
+            }
+        }
+    }
+
     // cellStart_[c] += cellStart_[c - 1] over the cells, on all threads: each sums its block,
     // then adds the total of the blocks before it. There are more cells than particles (the
     // grid covers the whole domain), so this pass matters next to the serial sort.

@@ -143,7 +143,7 @@ void Simulation<Dim>::updatePressure()
 template <int Dim>
 void Simulation<Dim>::buildCells()
 {
-    const auto outside = cells_.build(particles_.position);
+    const auto outside = cells_.build(particles_.position, &particles_.id);
     if (!outside) return;
     checkParticles(); // names the fluid particle that left
     const std::size_t i = *outside;
