@@ -1,4 +1,5 @@
 foreach(app solvers/wcsph utilities/genParticles utilities/benchmarkOutput utilities/benchmark
-            utilities/listTimes utilities/cloneCase utilities/checkCase)
+            utilities/listTimes utilities/cloneCase utilities/checkCase utilities/mareaDictionary
+            utilities/postProcess)
   add_subdirectory(${app})
 endforeach()

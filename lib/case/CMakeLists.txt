@@ -8,5 +8,7 @@ target_sources(marea_case PRIVATE
   CaseSetup.cpp
   ParticleDict.cpp
   CommandLine.cpp
+  DictionaryEditor.cpp
+  TimeSelection.cpp
 )
-target_link_libraries(marea_case PUBLIC marea_core yaml-cpp PRIVATE marea_sph fmt::fmt)
+target_link_libraries(marea_case PUBLIC marea_core yaml-cpp CLI11::CLI11 PRIVATE marea_sph fmt::fmt)

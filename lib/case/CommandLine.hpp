@@ -1,6 +1,12 @@
 #pragma once
-// OpenFOAM users type single-dash long options (-case, -help, -parallel); CLI11 reads a single
-// dash as a cluster of one-letter flags. The arguments are rewritten before CLI11 sees them.
+// The command line of every marea application. OpenFOAM users type single-dash long options
+// (-case, -help, -parallel); CLI11 reads a single dash as a cluster of one-letter flags, so
+// the arguments are rewritten before CLI11 sees them. CLI11's own error texts ("The
+// following argument was not expected", "Value 0 not in range 1 to 1.8e308") become marea's:
+// the option, what it expects, and where to look.
+#include <CLI/CLI.hpp>
+
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,5 +19,18 @@ std::vector<std::string> openFoamStyleArguments(int argc, char** argv, const std
 
 // argv-style pointers into arguments, valid while arguments lives and is not changed.
 std::vector<char*> argumentPointers(std::vector<std::string>& arguments);
+
+// Parses argv into app, whose options are declared with "--name" (and may be typed -name).
+// Returns nullopt when the application should go on, or the exit status to return: 0 after
+// -help or -version (printed), 1 after a bad command line, with the message on stderr.
+std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv);
+
+// The message parseCommandLine prints for a bad command line (without the leading
+// "--> marea error: "), or nullopt when argv is good; for tests. Parses into app.
+std::optional<std::string> commandLineError(CLI::App& app, int argc, char** argv);
+
+// Validators with marea's wording: "expected a whole number >= 1, got '0'".
+CLI::Validator wholeNumberAtLeast(long long min);
+CLI::Validator numberAtLeast(double min);
 
 } // namespace marea

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace marea {
@@ -121,6 +122,52 @@ void applyOverride(YAML::Node root, const Override& o, const std::string& file)
     chain.back()[parts.back()] = parsed;
 }
 
+std::string trimmed(const std::string& text)
+{
+    const auto first = text.find_first_not_of(" \t\r");
+    if (first == std::string::npos) return {};
+    return text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
+}
+
+// OpenFOAM's dictionary syntax, which users of OpenFOAM type out of habit: "endTime 0.5;",
+// sub-dictionaries in { }, // comments. YAML reads such lines as text and fails later, on
+// another line or with a message about YAML; this names the line and the YAML spelling.
+// An entry line is recognised always (no YAML value line looks like it); braces and //
+// only when the YAML did not parse, since "{" may open a YAML flow map.
+void rejectOpenFoamSyntax(const std::string& text, const std::string& file, bool yamlFailed)
+{
+    static const std::regex entry(R"(^\s*([A-Za-z_][A-Za-z0-9_.]*)\s+([^:#;]*[^:#;\s])\s*;\s*(//.*)?$)");
+    static const std::regex named(R"(^\s*([A-Za-z_][A-Za-z0-9_.]*)\s*(\{)?\s*$)");
+    std::istringstream in(text);
+    std::string line, previous;
+    for (int number = 1; std::getline(in, line); ++number, previous = line) {
+        std::smatch m;
+        if (std::regex_match(line, m, entry))
+            throw InputError(
+                file, number, m[1],
+                fmt::format("'{}' is OpenFOAM syntax; marea's dictionaries are YAML", trimmed(line)),
+                fmt::format("write it as '{}: {}' (a colon after the key, no ';')", m[1].str(), m[2].str()));
+        if (!yamlFailed) continue;
+        const std::string body = trimmed(line);
+        if (body.rfind("//", 0) == 0 || body.rfind("/*", 0) == 0)
+            throw InputError(file, number, "",
+                             "'" + body.substr(0, 2) + "' starts an OpenFOAM comment; marea's dictionaries are YAML",
+                             "start a comment with '#' (and drop the FoamFile header)");
+        const bool opens = body == "{" || (std::regex_match(line, m, named) && m[2].matched);
+        if (opens || body == "}" || body == "};") {
+            std::string name = m.size() > 1 && m[1].matched ? m[1].str() : std::string();
+            if (name.empty() && std::regex_match(previous, m, named)) name = m[1].str();
+            if (name.empty()) name = "name";
+            throw InputError(
+                file, number, "",
+                fmt::format("'{}' is an OpenFOAM sub-dictionary brace; marea's dictionaries are YAML", body),
+                fmt::format("write '{}:' on a line of its own and indent its entries by two spaces below it, "
+                            "with no braces, e.g.\n        {}:\n          type: surgeFront",
+                            name, name));
+        }
+    }
+}
+
 } // namespace
 
 Dictionary::Dictionary(YAML::Node node, std::shared_ptr<const Context> context, std::string path)
@@ -130,16 +177,20 @@ Dictionary::Dictionary(YAML::Node node, std::shared_ptr<const Context> context, 
 
 Dictionary Dictionary::fromString(const std::string& text, const std::string& displayName)
 {
+    rejectOpenFoamSyntax(text, displayName, false);
     YAML::Node root;
     try {
         root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
+        rejectOpenFoamSyntax(text, displayName, true);
         throw InputError(displayName, e.mark.line + 1, "", "this is not valid YAML: " + e.msg,
                          "check the indentation and the ':' after each key on that line");
     }
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-    if (!root.IsMap())
+    if (!root.IsMap()) {
+        rejectOpenFoamSyntax(text, displayName, true);
         throw InputError(displayName, root.Mark().line + 1, "", "expected a dictionary of 'key: value' entries");
+    }
     return Dictionary(root, std::make_shared<Context>(Context{displayName}), "");
 }
 

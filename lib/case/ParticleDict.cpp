@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace marea {
 
@@ -193,6 +194,32 @@ RegionSettings readRegion(const Dictionary& regions, const std::string& name, co
 
 } // namespace
 
+namespace {
+
+// h = hdx dx. The kernels of marea reach 2h; below hdx 1 that is less than two spacings and
+// a particle has almost no neighbour (none in a lattice below hdx 0.5), so every SPH sum is
+// wrong. Above 2 the neighbour count grows as hdx^d: slow, and smoothed more than needed.
+void checkSmoothingLength(const Dictionary& dict, ParticleSettings& settings)
+{
+    const double hdx = settings.hdx;
+    const double neighbours = settings.dimension == 2 ? std::numbers::pi * std::pow(2.0 * hdx, 2)
+                                                      : 4.0 / 3.0 * std::numbers::pi * std::pow(2.0 * hdx, 3);
+    if (hdx < 1.0)
+        dict.fail("hdx",
+                  fmt::format("hdx {} makes h = {:.3g} m smaller than the spacing dx = {:.3g} m: the kernel support "
+                              "(2h) then holds about {:.0f} particles, too few for the SPH sums (they need the "
+                              "neighbours within 2h)",
+                              hdx, hdx * settings.dx, settings.dx, neighbours),
+                  "use hdx >= 1; 1.0 to 2.0 is the usual range, 1.333 the common choice (eq. 33 of the paper)");
+    if (hdx > 2.0)
+        settings.warnings.push_back(fmt::format(
+            "{}:{}: hdx {} is above the usual 1.0-2.0: each particle has about {:.0f} neighbours within 2h, "
+            "which is slow and smooths the flow more than needed",
+            dict.file(), dict.lineOf("hdx"), hdx, neighbours));
+}
+
+} // namespace
+
 ParticleSettings parseParticleDict(const Dictionary& dict, const std::filesystem::path& caseDir)
 {
     dict.allowOnly({"dimension", "dx", "hdx", "geometry", "domain", "periodic", "regions"});
@@ -201,6 +228,7 @@ ParticleSettings parseParticleDict(const Dictionary& dict, const std::filesystem
     settings.dimension = dict.getInteger("dimension", 2, Range::between(2, 3));
     settings.dx = dict.getNumber("dx", Range::positive());
     settings.hdx = dict.getNumber("hdx", 1.333, Range::positive());
+    checkSmoothingLength(dict, settings);
 
     if (dict.has("geometry")) {
         settings.geometryName = dict.getString("geometry");

@@ -58,6 +58,11 @@ struct ParticleSettings {
     std::vector<std::uint8_t> periodic;            // per axis: 1 when the domain repeats along it
     std::vector<RegionSettings> regions;           // in the order of the file
     std::string file = "system/particleDict";      // how messages name the dictionary
+    // Not a key of the dictionary: genParticles' -maxParticles, checked against an estimate
+    // before any particle is made (a dx in the wrong unit would take all the memory).
+    double maxParticles = 2e7;
+    // What is allowed but probably not meant (hdx outside 1.0-2.0), for the applications to print.
+    std::vector<std::string> warnings;
 
     double h() const { return hdx * dx; }
     // Stops with an InputError that points at a region's line in the dictionary.

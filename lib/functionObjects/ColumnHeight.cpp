@@ -7,10 +7,10 @@
 namespace marea {
 
 template <int Dim>
-ColumnHeight<Dim>::ColumnHeight(const FunctionObjectSettings& settings, const std::vector<Region>& regions)
+ColumnHeight<Dim>::ColumnHeight(const FunctionObjectSettings& settings, const FunctionObjectCase& on)
     : TabulatedFunctionObject<Dim>(settings, {"axis", "band", "region"}), axis_(Vector<Dim>::Unit(Dim - 1)),
       bandMin_(Vector<Dim>::Constant(-std::numeric_limits<double>::infinity())),
-      bandMax_(Vector<Dim>::Constant(std::numeric_limits<double>::infinity())), selection_(settings.dict, regions)
+      bandMax_(Vector<Dim>::Constant(std::numeric_limits<double>::infinity())), selection_(settings.dict, on.regions)
 {
     const Dictionary& dict = settings.dict;
     if (dict.has("axis")) {

@@ -13,7 +13,7 @@ template <int Dim> class ColumnHeight : public TabulatedFunctionObject<Dim> {
 public:
     static constexpr const char* typeName = "columnHeight";
 
-    ColumnHeight(const FunctionObjectSettings& settings, const std::vector<Region>& regions);
+    ColumnHeight(const FunctionObjectSettings& settings, const FunctionObjectCase& on);
 
 private:
     void sample(const ParticleSet<Dim>& particles, std::vector<double>& values) override;

@@ -13,11 +13,12 @@
 namespace marea {
 
 template <int Dim> class Ellipse : public TabulatedFunctionObject<Dim> {
+    static_assert(Dim == 2, "ellipse is 2-D only: the factory refuses it in 3-D");
+
 public:
     static constexpr const char* typeName = "ellipse";
 
-    // Stops with an InputError in 3D.
-    Ellipse(const FunctionObjectSettings& settings, const std::vector<Region>& regions);
+    Ellipse(const FunctionObjectSettings& settings, const FunctionObjectCase& on);
 
 private:
     void sample(const ParticleSet<Dim>& particles, std::vector<double>& values) override;

@@ -7,8 +7,8 @@
 namespace marea {
 
 template <int Dim>
-FieldStatistics<Dim>::FieldStatistics(const FunctionObjectSettings& settings, const std::vector<Region>& regions)
-    : TabulatedFunctionObject<Dim>(settings, {"region"}), selection_(settings.dict, regions)
+FieldStatistics<Dim>::FieldStatistics(const FunctionObjectSettings& settings, const FunctionObjectCase& on)
+    : TabulatedFunctionObject<Dim>(settings, {"region"}), selection_(settings.dict, on.regions)
 {
     this->describe("region", selection_.describe());
     this->addColumn("mass", perDepth(Dim, "kg"));

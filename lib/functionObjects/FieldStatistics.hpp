@@ -11,7 +11,7 @@ template <int Dim> class FieldStatistics : public TabulatedFunctionObject<Dim> {
 public:
     static constexpr const char* typeName = "fieldStatistics";
 
-    FieldStatistics(const FunctionObjectSettings& settings, const std::vector<Region>& regions);
+    FieldStatistics(const FunctionObjectSettings& settings, const FunctionObjectCase& on);
 
 private:
     void sample(const ParticleSet<Dim>& particles, std::vector<double>& values) override;

@@ -6,8 +6,17 @@
 #include <filesystem>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace marea {
+
+// What a function object knows of the case besides its own entry: the regions, for a
+// `region` key, and the kernel of system/sphSchemes, so that what it interpolates is
+// interpolated as the solver does.
+struct FunctionObjectCase {
+    std::vector<Region> regions;
+    std::string kernel = "cubicSpline";
+};
 
 template <int Dim> class FunctionObject {
 public:
@@ -27,6 +36,9 @@ public:
     // Called once at the start time and after every time step; writes when the function
     // object's own write control says so.
     virtual void execute(const ParticleSet<Dim>& particles, double time, long long step) = 0;
+
+    // Writes at this time whatever the write control says: postProcess, on the written times.
+    virtual void write(const ParticleSet<Dim>& particles, double time) = 0;
 
     // End of the run: flush and close.
     virtual void finish() {}

@@ -16,19 +16,35 @@ namespace marea {
 
 namespace {
 
+// The dimensions a function object type is made for; a 2-D-only type is specialised below,
+// so that its 3-D class is never instantiated (it would have nothing to compute).
+template <template <int> class Type, int Dim> constexpr bool madeFor = true;
+template <> constexpr bool madeFor<Ellipse, 3> = false;
+
 // A function object type is one class template with a static typeName and the constructor
-// (settings, regions); adding one means adding it to RegisteredFunctionObjects.
+// (settings, case); adding one means adding it to RegisteredFunctionObjects. The names are
+// those of the 2-D classes, which every type has.
 template <template <int> class... Types> struct FunctionObjectList {
     static std::vector<std::string> names() { return {Types<2>::typeName...}; }
 
+    template <int Dim, template <int> class Type>
+    static void makeOne(const FunctionObjectSettings& settings, const FunctionObjectCase& on,
+                        std::unique_ptr<FunctionObject<Dim>>& made)
+    {
+        if (settings.type != Type<2>::typeName) return;
+        if constexpr (madeFor<Type, Dim>)
+            made = std::make_unique<Type<Dim>>(settings, on);
+        else
+            settings.dict.fail("type", fmt::format("the {} function object is for 2D cases only", settings.type),
+                               "remove it from functions: in system/controlDict, or run the case in 2D");
+    }
+
     template <int Dim>
     static std::unique_ptr<FunctionObject<Dim>> make(const FunctionObjectSettings& settings,
-                                                     const std::vector<Region>& regions)
+                                                     const FunctionObjectCase& on)
     {
         std::unique_ptr<FunctionObject<Dim>> made;
-        ((settings.type == Types<Dim>::typeName ? void(made = std::make_unique<Types<Dim>>(settings, regions))
-                                                : void()),
-         ...);
+        (makeOne<Dim, Types>(settings, on, made), ...);
         return made;
     }
 };
@@ -69,16 +85,24 @@ std::string postProcessingTimeName(double startTime)
 
 template <int Dim>
 std::vector<std::unique_ptr<FunctionObject<Dim>>>
-makeFunctionObjects(const std::vector<FunctionObjectSettings>& functions, const std::filesystem::path& caseDir,
-                    double startTime, const std::vector<Region>& regions)
+buildFunctionObjects(const std::vector<FunctionObjectSettings>& functions, const FunctionObjectCase& on)
 {
     std::vector<std::unique_ptr<FunctionObject<Dim>>> made;
     for (const auto& settings : functions) {
         checkName(settings);
         // getChoice names the valid types and the nearest one, at the line of the type key.
         settings.dict.getChoice("type", functionObjectTypes());
-        made.push_back(RegisteredFunctionObjects::make<Dim>(settings, regions));
+        made.push_back(RegisteredFunctionObjects::make<Dim>(settings, on));
     }
+    return made;
+}
+
+template <int Dim>
+std::vector<std::unique_ptr<FunctionObject<Dim>>>
+makeFunctionObjects(const std::vector<FunctionObjectSettings>& functions, const std::filesystem::path& caseDir,
+                    double startTime, const FunctionObjectCase& on)
+{
+    auto made = buildFunctionObjects<Dim>(functions, on);
     const std::string timeName = postProcessingTimeName(startTime);
     for (auto& functionObject : made)
         functionObject->open(caseDir / "postProcessing" / functionObject->name() / timeName);
@@ -87,9 +111,14 @@ makeFunctionObjects(const std::vector<FunctionObjectSettings>& functions, const 
 
 template std::vector<std::unique_ptr<FunctionObject<2>>>
 makeFunctionObjects<2>(const std::vector<FunctionObjectSettings>&, const std::filesystem::path&, double,
-                       const std::vector<Region>&);
+                       const FunctionObjectCase&);
 template std::vector<std::unique_ptr<FunctionObject<3>>>
 makeFunctionObjects<3>(const std::vector<FunctionObjectSettings>&, const std::filesystem::path&, double,
-                       const std::vector<Region>&);
+                       const FunctionObjectCase&);
+
+template std::vector<std::unique_ptr<FunctionObject<2>>>
+buildFunctionObjects<2>(const std::vector<FunctionObjectSettings>&, const FunctionObjectCase&);
+template std::vector<std::unique_ptr<FunctionObject<3>>>
+buildFunctionObjects<3>(const std::vector<FunctionObjectSettings>&, const FunctionObjectCase&);
 
 } // namespace marea

@@ -19,7 +19,12 @@ namespace marea {
 template <int Dim>
 std::vector<std::unique_ptr<FunctionObject<Dim>>>
 makeFunctionObjects(const std::vector<FunctionObjectSettings>& functions, const std::filesystem::path& caseDir,
-                    double startTime, const std::vector<Region>& regions);
+                    double startTime, const FunctionObjectCase& on);
+
+// The same validation, with no output created: for checkCase, which writes nothing.
+template <int Dim>
+std::vector<std::unique_ptr<FunctionObject<Dim>>>
+buildFunctionObjects(const std::vector<FunctionObjectSettings>& functions, const FunctionObjectCase& on);
 
 // The types a controlDict may name.
 std::vector<std::string> functionObjectTypes();

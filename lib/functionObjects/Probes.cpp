@@ -1,6 +1,6 @@
 #include "functionObjects/Probes.hpp"
 
-#include "sph/kernels/CubicSpline.hpp"
+#include "sph/KernelRegistry.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <variant>
 
 namespace marea {
 
@@ -73,10 +75,13 @@ std::string pointName(const double* x, int dim)
 } // namespace
 
 template <int Dim>
-Probes<Dim>::Probes(const FunctionObjectSettings& settings, const std::vector<Region>& /*regions*/)
-    : TabulatedFunctionObject<Dim>(settings, {"points", "fields"})
+Probes<Dim>::Probes(const FunctionObjectSettings& settings, const FunctionObjectCase& on)
+    : TabulatedFunctionObject<Dim>(settings, {"points", "fields"}), kernel_(on.kernel)
 {
     const Dictionary& dict = settings.dict;
+    const std::vector<std::string> kernels = kernelNames();
+    if (std::find(kernels.begin(), kernels.end(), kernel_) == kernels.end())
+        throw std::invalid_argument(fmt::format("probes: unknown kernel '{}'", kernel_)); // sphSchemes checked it
     points_ = readPoints<Dim>(dict);
 
     const std::vector<std::string> valid{"p", "U", "rho", "T"};
@@ -96,7 +101,7 @@ Probes<Dim>::Probes(const FunctionObjectSettings& settings, const std::vector<Re
     }
 
     this->describe("fields", fmt::format("{}", fmt::join(names, " ")));
-    this->describe("interpolation", "Shepard over fluid within 2h, cubic spline kernel");
+    this->describe("interpolation", fmt::format("Shepard over fluid within the kernel support, {} kernel", kernel_));
     for (std::size_t k = 0; k < points_.size(); ++k)
         this->describe(fmt::format("point {}", k), formatVector<Dim>(points_[k]));
     const char* axes[] = {"x", "y", "z"};
@@ -118,7 +123,14 @@ Probes<Dim>::Probes(const FunctionObjectSettings& settings, const std::vector<Re
 template <int Dim> void Probes<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
 {
     if (!(particles.h > 0.0)) return;
-    const CubicSpline<Dim> kernel(particles.h);
+    std::visit([&](const auto& kernel) { interpolate(kernel, particles, values); },
+               makeKernel<Dim>(kernel_, particles.h));
+}
+
+template <int Dim>
+template <class Kernel>
+void Probes<Dim>::interpolate(const Kernel& kernel, const ParticleSet<Dim>& particles, std::vector<double>& values)
+{
     const double radius2 = kernel.radius() * kernel.radius();
     const bool hasT = particles.temperature.size() >= particles.fluidCount;
     const std::size_t stride = static_cast<std::size_t>(valuesPerPoint_);

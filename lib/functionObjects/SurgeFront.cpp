@@ -7,9 +7,9 @@
 namespace marea {
 
 template <int Dim>
-SurgeFront<Dim>::SurgeFront(const FunctionObjectSettings& settings, const std::vector<Region>& regions)
+SurgeFront<Dim>::SurgeFront(const FunctionObjectSettings& settings, const FunctionObjectCase& on)
     : TabulatedFunctionObject<Dim>(settings, {"direction", "origin", "region", "maxHeight"}),
-      direction_(Vector<Dim>::Unit(0)), origin_(Vector<Dim>::Zero()), selection_(settings.dict, regions)
+      direction_(Vector<Dim>::Unit(0)), origin_(Vector<Dim>::Zero()), selection_(settings.dict, on.regions)
 {
     const Dictionary& dict = settings.dict;
     if (dict.has("direction")) {

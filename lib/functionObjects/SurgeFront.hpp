@@ -16,7 +16,7 @@ template <int Dim> class SurgeFront : public TabulatedFunctionObject<Dim> {
 public:
     static constexpr const char* typeName = "surgeFront";
 
-    SurgeFront(const FunctionObjectSettings& settings, const std::vector<Region>& regions);
+    SurgeFront(const FunctionObjectSettings& settings, const FunctionObjectCase& on);
 
 private:
     void sample(const ParticleSet<Dim>& particles, std::vector<double>& values) override;

@@ -64,6 +64,12 @@ template <int Dim>
 void TabulatedFunctionObject<Dim>::execute(const ParticleSet<Dim>& particles, double time, long long /*step*/)
 {
     if (!file_.isOpen() || !due(time)) return;
+    write(particles, time);
+}
+
+template <int Dim> void TabulatedFunctionObject<Dim>::write(const ParticleSet<Dim>& particles, double time)
+{
+    if (!file_.isOpen()) return;
     values_.assign(columns_.size(), std::nan(""));
     sample(particles, values_);
     line_.clear();

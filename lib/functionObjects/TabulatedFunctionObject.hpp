@@ -21,6 +21,7 @@ template <int Dim> class TabulatedFunctionObject : public FunctionObject<Dim> {
 public:
     void open(const std::filesystem::path& directory) final;
     void execute(const ParticleSet<Dim>& particles, double time, long long step) final;
+    void write(const ParticleSet<Dim>& particles, double time) final;
     void finish() final;
 
     const std::vector<TableColumn>& columns() const { return columns_; }

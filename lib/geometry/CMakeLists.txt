@@ -10,5 +10,6 @@ target_sources(marea_geometry PRIVATE
   FluidFill.cpp
   WallParticles.cpp
   ParticleGenerator.cpp
+  ParticleEstimate.cpp
 )
 target_link_libraries(marea_geometry PUBLIC marea_case marea_formats PRIVATE gmsh::gmsh fmt::fmt)

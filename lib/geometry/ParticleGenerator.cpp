@@ -4,6 +4,7 @@
 #include "geometry/FluidFill.hpp"
 #include "geometry/GmshModel.hpp"
 #include "geometry/GmshSession.hpp"
+#include "geometry/ParticleEstimate.hpp"
 #include "geometry/SurfaceOutline.hpp"
 #include "geometry/WallParticles.hpp"
 
@@ -315,6 +316,9 @@ GeneratedParticles generateParticles(const ParticleSettings& s, double rho0)
 {
     const bool gmshNeeded = std::any_of(s.regions.begin(), s.regions.end(), needsGmsh);
     const std::unique_ptr<GmshModels> gmshModels = gmshNeeded ? std::make_unique<GmshModels>(s) : nullptr;
+
+    if (gmshModels && s.geometry) gmshModels->useGeometry();
+    checkParticleBudget(s, estimateRegionCounts(s));
 
     std::vector<RegionParticles> perRegion;
     for (const auto& r : s.regions) {

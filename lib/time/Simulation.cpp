@@ -148,7 +148,8 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
     if (freshStart && model_.wallContinuity && model_.wallsInSums) initialiseWallDensity();
     updatePressure();
     // Validated (and their files opened) only once everything else is known to be good.
-    functions_ = makeFunctionObjects<Dim>(setup.control.functions, setup.caseDir, startTime, particles_.regions);
+    functions_ = makeFunctionObjects<Dim>(setup.control.functions, setup.caseDir, startTime,
+                                          {particles_.regions, setup.schemes.kernel});
 }
 
 template <int Dim> void Simulation<Dim>::updatePressure()

@@ -108,15 +108,9 @@ int main(int argc, char** argv)
     app.add_option("--set", options.sets, "override a dictionary entry, e.g. -set controlDict/endTime=0.1")
         ->allow_extra_args(false);
     app.add_option("--threads", options.threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
-        ->check(CLI::PositiveNumber);
+        ->check(wholeNumberAtLeast(1));
     app.set_version_flag("--version", MAREA_VERSION);
-    auto arguments = openFoamStyleArguments(argc, argv, {"case", "set", "threads", "help", "version"});
-    auto pointers = argumentPointers(arguments);
-    try {
-        app.parse(static_cast<int>(arguments.size()), pointers.data());
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e);
-    }
+    if (const auto status = parseCommandLine(app, argc, argv)) return *status;
     if (options.threads > 0) omp_set_num_threads(options.threads);
 
     printBanner();

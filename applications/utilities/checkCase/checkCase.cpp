@@ -9,9 +9,10 @@
 #include "formats/ParticleFile.hpp"
 #include "formats/StateFile.hpp"
 #include "formats/TimeName.hpp"
-#include "functionObjects/FunctionObjects.hpp"
 #include "geometry/ParticleGenerator.hpp"
 #include "time/TimeStepControl.hpp"
+
+#include "SolverChecks.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -112,6 +113,17 @@ double writeCount(const marea::ControlSettings& c, double span, double steps, do
     }
 }
 
+// Warnings do not stop the check (wcsph runs such a case), but the verdict says so.
+void printWarnings(const std::vector<std::string>& warnings)
+{
+    for (const auto& w : warnings) fmt::print("--> marea warning: {}\n\n", w);
+    if (warnings.empty())
+        fmt::print("The case is good.\n");
+    else
+        fmt::print("The case runs, with {} warning{} above: read {} before running.\n", warnings.size(),
+                   warnings.size() == 1 ? "" : "s", warnings.size() == 1 ? "it" : "them");
+}
+
 void check(const fs::path& caseDir, const std::vector<std::string>& sets)
 {
     marea::OverrideMap overrides;
@@ -127,12 +139,8 @@ void check(const fs::path& caseDir, const std::vector<std::string>& sets)
         generated ? marea::readParticleFile(particlesPath) : marea::generateParticles(settings, caseDir);
     if (generated) checkParticlesMatchDict(file, settings);
     const marea::CaseSetup setup = marea::readCase(caseDir, file.dimension, overrides);
-    const auto types = marea::functionObjectTypes();
-    for (const auto& f : setup.control.functions)
-        if (std::find(types.begin(), types.end(), f.type) == types.end())
-            throw InputError(f.dict.file(), f.dict.line(), f.dict.path() + ".type",
-                             fmt::format("unknown function object type '{}'", f.type),
-                             fmt::format("valid types: {}", fmt::join(types, ", ")));
+    const std::vector<std::string> warnings = file.dimension == 3 ? marea::solverChecks<3>(setup, file, settings)
+                                                                  : marea::solverChecks<2>(setup, file, settings);
 
     fmt::print("Case : {}\n\n", fs::weakly_canonical(fs::absolute(caseDir)).string());
     fmt::print("Particles ({}):\n",
@@ -180,7 +188,7 @@ void check(const fs::path& caseDir, const std::vector<std::string>& sets)
     fmt::print("    estimated run time {} on 1 core, {} on {} cores (an estimate at {:.0e} particle-steps/s per "
                "core; the time step shrinks when the flow speeds up)\n\n",
                duration(oneCore), duration(oneCore / cores), cores, particleStepsPerSecondPerCore);
-    fmt::print("The case is good.\n");
+    printWarnings(warnings);
 }
 
 } // namespace
@@ -197,13 +205,7 @@ int main(int argc, char** argv)
                    "-set controlDict/endTime=0.1")
         ->allow_extra_args(false);
     app.set_version_flag("--version", MAREA_VERSION);
-    auto arguments = marea::openFoamStyleArguments(argc, argv, {"case", "set", "help", "version"});
-    auto pointers = marea::argumentPointers(arguments);
-    try {
-        app.parse(static_cast<int>(arguments.size()), pointers.data());
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e);
-    }
+    if (const auto status = marea::parseCommandLine(app, argc, argv)) return *status;
     try {
         check(caseDir, sets);
     } catch (const std::exception& e) {

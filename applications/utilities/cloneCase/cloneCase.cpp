@@ -116,13 +116,7 @@ int main(int argc, char** argv)
     app.add_flag("--latestTime", latestTime, "also copy the newest time directory, so the clone restarts from it");
     app.add_flag("--force", force, "replace TARGET when it exists");
     app.set_version_flag("--version", MAREA_VERSION);
-    auto arguments = marea::openFoamStyleArguments(argc, argv, {"case", "latestTime", "force", "help", "version"});
-    auto pointers = marea::argumentPointers(arguments);
-    try {
-        app.parse(static_cast<int>(arguments.size()), pointers.data());
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e);
-    }
+    if (const auto status = marea::parseCommandLine(app, argc, argv)) return *status;
     if (positional.size() != (caseDir.empty() ? 2u : 1u)) {
         std::cerr << "\n--> marea error: give SOURCE and TARGET, or -case SOURCE and TARGET\n"
                   << "    for example: cloneCase damBreak damBreakFine\n";

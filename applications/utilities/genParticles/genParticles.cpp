@@ -47,22 +47,24 @@ void printSummary(const marea::ParticleSettings& settings, const marea::Generate
 int main(int argc, char** argv)
 {
     fs::path caseDir = ".";
+    double maxParticles = marea::ParticleSettings{}.maxParticles;
     CLI::App app{"genParticles: fills the regions of system/particleDict with fluid and wall "
                  "particles and writes constant/particles.h5."};
     app.add_option("--case", caseDir, "case directory (default: the current one)");
+    app.add_option("--maxParticles", maxParticles,
+                   fmt::format("refuse a particleDict that would make more particles than this (default {:g}); the "
+                               "count is estimated from the regions and dx before any particle is made",
+                               maxParticles))
+        ->check(marea::numberAtLeast(1));
     app.set_version_flag("--version", MAREA_VERSION);
-    auto arguments = marea::openFoamStyleArguments(argc, argv, {"case", "help", "version"});
-    auto pointers = marea::argumentPointers(arguments);
-    try {
-        app.parse(static_cast<int>(arguments.size()), pointers.data());
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e);
-    }
+    if (const auto status = marea::parseCommandLine(app, argc, argv)) return *status;
 
     printHeader(caseDir);
     try {
         const auto start = std::chrono::steady_clock::now();
-        const marea::ParticleSettings settings = marea::readParticleDict(caseDir);
+        marea::ParticleSettings settings = marea::readParticleDict(caseDir);
+        settings.maxParticles = maxParticles;
+        for (const auto& warning : settings.warnings) std::cerr << "--> marea warning: " << warning << "\n";
         const double rho0 = marea::readReferenceDensity(caseDir);
         const marea::GeneratedParticles particles = marea::generateParticles(settings, rho0);
         const fs::path file = caseDir / "constant" / "particles.h5";

@@ -25,14 +25,7 @@ int main(int argc, char** argv)
     app.add_flag("--rm", remove, "remove the listed time directories (0/ is never removed)");
     app.add_flag("--withZero", withZero, "include the 0/ directory in the list");
     app.set_version_flag("--version", MAREA_VERSION);
-    auto arguments =
-        marea::openFoamStyleArguments(argc, argv, {"case", "latestTime", "rm", "withZero", "help", "version"});
-    auto pointers = marea::argumentPointers(arguments);
-    try {
-        app.parse(static_cast<int>(arguments.size()), pointers.data());
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e);
-    }
+    if (const auto status = marea::parseCommandLine(app, argc, argv)) return *status;
 
     if (!fs::is_directory(caseDir / "system")) {
         std::cerr << "\n--> marea error: " << caseDir.string() << " is not a case: it has no system/ folder\n"

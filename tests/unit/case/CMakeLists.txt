@@ -1,2 +1,5 @@
 marea_add_unit_test(test_dictionary test_dictionary.cpp)
 marea_add_unit_test(test_particleDict test_particleDict.cpp)
+marea_add_unit_test(test_dictionaryEditor test_dictionaryEditor.cpp)
+marea_add_unit_test(test_commandLine test_commandLine.cpp)
+marea_add_unit_test(test_timeSelection test_timeSelection.cpp)

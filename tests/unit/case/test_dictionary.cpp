@@ -185,3 +185,31 @@ TEST(Dictionary, PhysicalPropertiesNeedOneViscosity)
     const auto p = parsePhysicalProperties(Dictionary::fromString("rho0: 1000\nmu: 1e-3\nc0: 10\n", "p"));
     EXPECT_NEAR(p.nu, 1e-6, 1e-18);
 }
+
+TEST(Dictionary, OpenFoamEntryNamesTheLineAndTheYamlSpelling)
+{
+    const auto e = errorOf(
+        [] { Dictionary::fromString("application: wcsph\nendTime 0.5;\ndeltaT: 1e-4\n", "system/controlDict"); });
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.key(), "endTime");
+    EXPECT_NE(e.problem().find("OpenFOAM syntax"), std::string::npos) << e.what();
+    EXPECT_NE(e.hint().find("'endTime: 0.5'"), std::string::npos) << e.what();
+    // Also as the first line, and with a value of several words.
+    const auto first = errorOf([] { Dictionary::fromString("internalField uniform (0 0);\n", "0/U"); });
+    EXPECT_EQ(first.line(), 1);
+    EXPECT_NE(first.hint().find("'internalField: uniform (0 0)'"), std::string::npos) << first.what();
+}
+
+TEST(Dictionary, OpenFoamBracesAndCommentsNameTheirLine)
+{
+    const auto braces = errorOf([] {
+        Dictionary::fromString("endTime: 1\nfunctions\n{\n    front: { type: surgeFront }\n}\n", "system/controlDict");
+    });
+    EXPECT_EQ(braces.line(), 3);
+    EXPECT_NE(braces.hint().find("write 'functions:'"), std::string::npos) << braces.what();
+    const auto comment = errorOf([] { Dictionary::fromString("// the run\nendTime: 1\n", "system/controlDict"); });
+    EXPECT_EQ(comment.line(), 1);
+    EXPECT_NE(comment.hint().find("'#'"), std::string::npos) << comment.what();
+    // YAML flow maps over lines are not OpenFOAM braces.
+    EXPECT_NO_THROW(Dictionary::fromString("front: {\n  type: surgeFront\n}\n", "system/controlDict"));
+}

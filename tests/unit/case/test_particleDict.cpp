@@ -281,3 +281,25 @@ TEST(ParticleDict, ReferenceDensityFromPhysicalProperties)
     fs::remove(dir / "constant" / "physicalProperties");
     EXPECT_THROW(marea::readReferenceDensity(dir), marea::InputError);
 }
+
+TEST(ParticleDict, SmoothingLengthBelowTheSpacingIsRefused)
+{
+    const auto e = errorOf("dx: 0.01\nhdx: 0.1\nregions: { w: { type: fluid, shape: box, min: (0 0), max: (1 1) } }\n");
+    EXPECT_EQ(e.key(), "hdx");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(e.problem().find("smaller than the spacing"), std::string::npos) << e.what();
+    EXPECT_NE(e.hint().find("hdx >= 1"), std::string::npos) << e.what();
+}
+
+TEST(ParticleDict, SmoothingLengthAboveTheUsualRangeWarns)
+{
+    const auto usual =
+        parse("dx: 0.01\nhdx: 2.0\nregions: { w: { type: fluid, shape: box, min: (0 0), max: (1 1) } }\n");
+    EXPECT_TRUE(usual.warnings.empty());
+    EXPECT_TRUE(parse("dx: 0.01\nhdx: 1\nregions: { w: { type: fluid, shape: box, min: (0 0), max: (1 1) } }\n")
+                    .warnings.empty());
+    const auto wide = parse("dx: 0.01\nhdx: 3\nregions: { w: { type: fluid, shape: box, min: (0 0), max: (1 1) } }\n");
+    ASSERT_EQ(wide.warnings.size(), 1u);
+    EXPECT_NE(wide.warnings[0].find("system/particleDict:2: hdx 3 is above the usual 1.0-2.0"), std::string::npos)
+        << wide.warnings[0];
+}

@@ -89,6 +89,12 @@ inline std::vector<Region> waterAndTank()
     return {{"water", ParticleKind::fluid}, {"tank", ParticleKind::wall}, {"oil", ParticleKind::fluid}};
 }
 
+// The case the function objects are made for: the regions above, the solver's default kernel.
+inline FunctionObjectCase onWaterAndTank(const std::string& kernel = "cubicSpline")
+{
+    return {waterAndTank(), kernel};
+}
+
 // A particle set of the given fluid and wall positions, every field uniform.
 template <int Dim>
 ParticleSet<Dim> particlesAt(const std::vector<Vector<Dim>>& fluid, const std::vector<Vector<Dim>>& walls = {})
@@ -115,11 +121,13 @@ ParticleSet<Dim> particlesAt(const std::vector<Vector<Dim>>& fluid, const std::v
 
 // Builds the entries in a fresh case, executes them once at time 0 and returns the values
 // of the one line each wrote (time excluded), entry after entry.
-template <int Dim> std::vector<double> sampleOnce(const std::string& entries, const ParticleSet<Dim>& particles)
+template <int Dim>
+std::vector<double> sampleOnce(const std::string& entries, const ParticleSet<Dim>& particles,
+                               const std::string& kernel = "cubicSpline")
 {
     TempCase tempCase;
     const auto settings = functionsOf(entries);
-    auto objects = makeFunctionObjects<Dim>(settings, tempCase.path(), 0.0, particles.regions);
+    auto objects = makeFunctionObjects<Dim>(settings, tempCase.path(), 0.0, {particles.regions, kernel});
     std::vector<double> values;
     for (auto& object : objects) {
         object->execute(particles, 0.0, 0);

@@ -1,6 +1,9 @@
 // Known answers of each function object on hand-made particle sets.
 #include "FunctionObjectTesting.hpp"
 
+#include "sph/kernels/CubicSpline.hpp"
+#include "sph/kernels/WendlandC2.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -190,4 +193,28 @@ TEST(Probes, NoTemperatureGivesNaN)
     ASSERT_EQ(v.size(), 2u);
     EXPECT_TRUE(std::isnan(v[0]));
     EXPECT_DOUBLE_EQ(v[1], 0.0);
+}
+
+TEST(Probes, InterpolateWithTheCaseKernel)
+{
+    // Three particles unevenly spaced about the probe: the Shepard mean depends on the
+    // kernel's shape, so each kernel's value is the one its own weights give.
+    auto p = particlesAt<2>({V2(0, 0), V2(0.1, 0), V2(0.22, 0)});
+    p.pressure = {100.0, 300.0, 900.0};
+    const V2 probe(0.04, 0.0);
+    const auto expected = [&](const auto& kernel) {
+        double sum = 0.0, weight = 0.0;
+        for (std::size_t j = 0; j < p.size(); ++j) {
+            const double w = kernel.value((p.position[j] - probe).norm());
+            sum += w * p.pressure[j];
+            weight += w;
+        }
+        return sum / weight;
+    };
+    const std::string entry = "  probe: { type: probes, points: [(0.04 0)], fields: [p] }\n";
+    const double cubic = sampleOnce<2>(entry, p, "cubicSpline").at(0);
+    const double wendland = sampleOnce<2>(entry, p, "wendlandC2").at(0);
+    EXPECT_NEAR(cubic, expected(CubicSpline<2>(p.h)), 1e-9);
+    EXPECT_NEAR(wendland, expected(WendlandC2<2>(p.h)), 1e-9);
+    EXPECT_GT(std::fabs(cubic - wendland), 1.0) << "the two kernels should weigh these particles differently";
 }

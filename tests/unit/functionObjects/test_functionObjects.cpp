@@ -22,7 +22,7 @@ template <int Dim> InputError makeError(const std::string& entries)
 {
     TempCase tempCase;
     const auto e =
-        errorOf([&] { makeFunctionObjects<Dim>(functionsOf(entries), tempCase.path(), 0.0, waterAndTank()); });
+        errorOf([&] { makeFunctionObjects<Dim>(functionsOf(entries), tempCase.path(), 0.0, onWaterAndTank()); });
     EXPECT_FALSE(std::filesystem::exists(tempCase.path() / "postProcessing"))
         << "a case that failed validation wrote output";
     return e;
@@ -60,9 +60,10 @@ TEST(FunctionObjects, EllipseIsTwoDimensionalOnly)
     EXPECT_TRUE(mentions(e.problem(), "2D")) << e.what();
     // The same entry is fine in 2D.
     TempCase tempCase;
-    EXPECT_EQ(makeFunctionObjects<2>(functionsOf("  patch: { type: ellipse }\n"), tempCase.path(), 0.0, waterAndTank())
-                  .size(),
-              1u);
+    EXPECT_EQ(
+        makeFunctionObjects<2>(functionsOf("  patch: { type: ellipse }\n"), tempCase.path(), 0.0, onWaterAndTank())
+            .size(),
+        1u);
 }
 
 TEST(FunctionObjects, BadValuesNameTheirKey)
@@ -106,7 +107,7 @@ TEST(FunctionObjects, ProbePointSpellings)
         TempCase tempCase;
         auto objects = makeFunctionObjects<2>(
             functionsOf("  probe:\n    type: probes\n    fields: [p]\n    points: " + points + "\n"), tempCase.path(),
-            0.0, waterAndTank());
+            0.0, onWaterAndTank());
         const auto& probes = dynamic_cast<const Probes<2>&>(*objects.at(0));
         ASSERT_EQ(probes.points().size(), 2u) << points;
         EXPECT_EQ(probes.points()[0], V2(0.5, 0.1)) << points;
@@ -120,7 +121,7 @@ TEST(FunctionObjects, FileHasHeaderAndOneLinePerExecute)
     auto objects =
         makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront, direction: (1 0) }\n"
                                            "  probe: { type: probes, points: [(0.5 0.1)], fields: [p, U] }\n"),
-                               tempCase.path(), 0.0, waterAndTank());
+                               tempCase.path(), 0.0, onWaterAndTank());
     ASSERT_EQ(objects.size(), 2u);
     auto p = particlesAt<2>({V2(0.5, 0.1)});
     for (int step = 0; step < 4; ++step) {
@@ -155,7 +156,7 @@ TEST(FunctionObjects, FullPrecisionColumns)
 {
     TempCase tempCase;
     auto objects =
-        makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront }\n"), tempCase.path(), 0.0, waterAndTank());
+        makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront }\n"), tempCase.path(), 0.0, onWaterAndTank());
     const auto p = particlesAt<2>({V2(1.0 / 3.0, 0.0)});
     objects[0]->execute(p, 0.123456789012, 1);
     objects[0]->finish();
@@ -169,7 +170,7 @@ TEST(FunctionObjects, WriteIntervalOnMultiplesOfItself)
 {
     TempCase tempCase;
     auto objects = makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront, writeInterval: 0.1 }\n"),
-                                          tempCase.path(), 0.0, waterAndTank());
+                                          tempCase.path(), 0.0, onWaterAndTank());
     const auto p = particlesAt<2>({V2(1, 0)});
     // The start, then the first step at or past each multiple of 0.1.
     for (int step = 0; step <= 13; ++step) objects[0]->execute(p, 0.03 * step, step);
@@ -190,12 +191,12 @@ TEST(FunctionObjects, RestartWritesANewStartTimeFolder)
     const auto settings = functionsOf("  front: { type: surgeFront }\n");
     const auto p = particlesAt<2>({V2(1, 0)});
     {
-        auto first = makeFunctionObjects<2>(settings, tempCase.path(), 0.0, waterAndTank());
+        auto first = makeFunctionObjects<2>(settings, tempCase.path(), 0.0, onWaterAndTank());
         first[0]->execute(p, 0.0, 0);
         first[0]->execute(p, 0.05, 1);
     } // a killed run: no finish(), the lines are on disk already
     EXPECT_EQ(readDat(tempCase.path() / "postProcessing/front/0/front.dat").rows.size(), 2u);
-    auto second = makeFunctionObjects<2>(settings, tempCase.path(), 0.05, waterAndTank());
+    auto second = makeFunctionObjects<2>(settings, tempCase.path(), 0.05, onWaterAndTank());
     second[0]->execute(p, 0.05, 1);
     second[0]->finish();
     EXPECT_EQ(readDat(tempCase.path() / "postProcessing/front/0/front.dat").rows.size(), 2u);
@@ -206,7 +207,7 @@ TEST(FunctionObjects, LinesAreOnDiskBeforeFinish)
 {
     TempCase tempCase;
     auto objects =
-        makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront }\n"), tempCase.path(), 0.0, waterAndTank());
+        makeFunctionObjects<2>(functionsOf("  front: { type: surgeFront }\n"), tempCase.path(), 0.0, onWaterAndTank());
     objects[0]->execute(particlesAt<2>({V2(1, 0)}), 0.0, 0);
     EXPECT_EQ(readDat(tempCase.path() / "postProcessing/front/0/front.dat").rows.size(), 1u);
 }

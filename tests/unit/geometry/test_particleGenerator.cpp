@@ -1,5 +1,6 @@
 #include "case/ParticleDict.hpp"
 #include "core/InputError.hpp"
+#include "geometry/ParticleEstimate.hpp"
 #include "geometry/ParticleGenerator.hpp"
 
 #include <gtest/gtest.h>
@@ -340,4 +341,45 @@ TEST(ParticleGenerator, GivenDomainIsKept)
                                 "  w: { type: fluid, shape: box, min: (0 0), max: (1 1) }\n");
     EXPECT_EQ(p.domainMin, (std::vector<double>{-1, -2}));
     EXPECT_EQ(p.domainMax, (std::vector<double>{3, 4}));
+}
+
+// dx in the wrong unit (1e-7 m for a 1 m tank) must be refused with the count and the
+// memory it would take, before any particle is made: it used to end in std::bad_alloc.
+TEST(ParticleBudget, RefusesATinyDxBeforeAllocating)
+{
+    const fs::path dir = caseWith("budget", "dx: 1e-7\n"
+                                            "regions:\n"
+                                            "  water: { type: fluid, shape: box, min: (0 0), max: (1 2) }\n"
+                                            "  tank:  { type: wall, shape: box, min: (0 0), max: (4 4) }\n");
+    const marea::ParticleSettings settings = marea::readParticleDict(dir);
+    try {
+        marea::generateParticles(settings, rho0);
+        FAIL() << "a 2e14-particle case was generated";
+    } catch (const marea::InputError& e) {
+        EXPECT_EQ(e.key(), "dx");
+        EXPECT_NE(e.problem().find("2e+14 particles"), std::string::npos) << e.what();
+        EXPECT_NE(e.problem().find("TB"), std::string::npos) << e.what();
+        EXPECT_NE(e.hint().find("-maxParticles"), std::string::npos) << e.what();
+    }
+}
+
+TEST(ParticleBudget, EstimateIsCloseToTheCountAndTheLimitCanBeRaised)
+{
+    const fs::path dir = caseWith("budgetCount", "dx: 0.02\n"
+                                                 "regions:\n"
+                                                 "  water: { type: fluid, shape: box, min: (0 0), max: (1 0.5) }\n"
+                                                 "  drop:  { type: fluid, shape: circle, centre: (2 2), radius: 0.3 }\n"
+                                                 "  tank:  { type: wall, shape: box, min: (0 0), max: (4 4) }\n");
+    marea::ParticleSettings settings = marea::readParticleDict(dir);
+    const std::vector<double> estimate = marea::estimateRegionCounts(settings);
+    const auto made = marea::generateParticles(settings, rho0);
+    const auto counts = marea::regionCounts(made);
+    ASSERT_EQ(estimate.size(), counts.size());
+    for (std::size_t r = 0; r < counts.size(); ++r)
+        EXPECT_NEAR(estimate[r], static_cast<double>(counts[r]), 0.05 * static_cast<double>(counts[r]))
+            << made.regionNames[r];
+    settings.maxParticles = 0.5 * static_cast<double>(made.size());
+    EXPECT_THROW(marea::generateParticles(settings, rho0), marea::InputError);
+    settings.maxParticles = 2.0 * static_cast<double>(made.size());
+    EXPECT_EQ(marea::generateParticles(settings, rho0).size(), made.size());
 }
