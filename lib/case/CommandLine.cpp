@@ -69,10 +69,9 @@ std::string replaceAll(std::string text, const std::string& from, const std::str
 // What an option takes, from its declaration: "a value (INT): OpenMP threads ...".
 std::string expects(const CLI::Option& option)
 {
+    if (option.get_type_size_max() == 0) return "no value (it is a flag): " + option.get_description();
     const std::string type = option.get_type_name();
-    const std::string takes = option.get_type_size_max() == 0 ? "a flag, no value" : "a value";
-    return fmt::format("{}{}: {}", takes, type.empty() || takes[0] != 'a' || type == "FLAG" ? "" : " (" + type + ")",
-                       option.get_description());
+    return fmt::format("a value{}: {}", type.empty() ? "" : " (" + type + ")", option.get_description());
 }
 
 } // namespace

@@ -214,7 +214,7 @@ void DictionaryEditor::set(const std::string& keyPath, const std::string& value)
                              at.value.IsMap() ? "is a sub-dictionary: -set changes one entry"
                                               : "is a list written over several lines: -set changes one-line values",
                              at.value.IsMap() ? fmt::format("set an entry inside it, e.g. -entry {}/{}", keyPath,
-                                                            at.value.begin()->first.as<std::string>("key"))
+                                                            (*at.value.begin()).first.as<std::string>("key"))
                                               : "write the list on one line, e.g. [a, b], then -set it");
         line = static_cast<std::size_t>(at.value.Mark().line);
         begin = static_cast<std::size_t>(at.value.Mark().column);
@@ -244,7 +244,7 @@ void DictionaryEditor::set(const std::string& keyPath, const std::string& value)
 
 void DictionaryEditor::write(const std::filesystem::path& path) const
 {
-    const std::filesystem::path scratch = path.parent_path() / ("." + path.filename().string() + ".editing");
+    const std::filesystem::path scratch = path.parent_path() / fmt::format(".{}.editing", path.filename().string());
     {
         std::ofstream out(scratch, std::ios::binary | std::ios::trunc);
         out << text_;

@@ -13,6 +13,7 @@ namespace {
 struct Parsed {
     std::optional<std::string> error;
     int threads = 0;
+    bool latestTime = false;
     std::string caseDir;
 };
 
@@ -22,7 +23,7 @@ Parsed parse(std::vector<std::string> args)
     CLI::App app{"test"};
     app.add_option("--case", out.caseDir, "case directory");
     app.add_option("--threads", out.threads, "OpenMP threads")->check(wholeNumberAtLeast(1));
-    app.add_flag("--latestTime", "only the newest time");
+    app.add_flag("--latestTime", out.latestTime, "only the newest time");
     args.insert(args.begin(), "/usr/bin/wcsph");
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
