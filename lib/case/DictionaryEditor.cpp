@@ -200,14 +200,20 @@ void DictionaryEditor::set(const std::string& keyPath, const std::string& value)
     const auto keyMark = at.key.Mark();
     std::size_t line = 0, begin = 0, end = 0;
     std::string replacement = value;
-    if (at.value.IsNull() && (at.value.Mark().line < 0 || at.value.Mark().line == keyMark.line)) {
-        // "key:" with nothing after it: the value goes after the colon.
+    if (at.value.IsNull()) {
+        // "key:" with nothing (or ~, null) after it: yaml-cpp marks an empty value where the
+        // next token is, so the value is looked for after the key's colon on the key's line.
         line = static_cast<std::size_t>(keyMark.line);
-        begin = all[line].find(':', static_cast<std::size_t>(keyMark.column));
-        if (begin == std::string::npos) throw InputError(file_, keyMark.line + 1, keyPath, "cannot find its ':'");
-        ++begin;
-        end = valueEnd(all[line], begin);
-        replacement = " " + value;
+        const std::string& text = all[line];
+        const std::size_t colon = text.find(':', static_cast<std::size_t>(keyMark.column) + at.key.Scalar().size());
+        if (colon == std::string::npos) throw InputError(file_, keyMark.line + 1, keyPath, "cannot find its ':'");
+        begin = text.find_first_not_of(" \t", colon + 1);
+        if (begin == std::string::npos || text[begin] == '#') {
+            begin = end = colon + 1;
+            replacement = " " + value + (end < text.size() ? " " : "");
+        } else {
+            end = valueEnd(text, begin);
+        }
     } else {
         if (at.value.IsMap() || (at.value.IsSequence() && at.value.Mark().line != keyMark.line))
             throw InputError(file_, keyMark.line + 1, keyPath,
@@ -233,8 +239,15 @@ void DictionaryEditor::set(const std::string& keyPath, const std::string& value)
     if (!text_.empty() && text_.back() != '\n') edited.pop_back();
 
     // The edit must read back as the value, in a file that is still a dictionary.
-    const DictionaryEditor check(edited, file_);
-    const YAML::Node back = find(YAML::Load(edited), keyPath, file_).value;
+    YAML::Node back;
+    try {
+        const DictionaryEditor check(edited, file_);
+        back = find(YAML::Load(edited), keyPath, file_).value;
+    } catch (const InputError& e) {
+        throw InputError(file_, keyMark.line + 1, keyPath,
+                         fmt::format("'{}' there would break the file: {}", value, e.problem()),
+                         "quote the value, e.g. -set '\"" + value + "\"'");
+    }
     if (emit(back) != emit(parsed))
         throw InputError(file_, keyMark.line + 1, keyPath,
                          fmt::format("'{}' would read back as '{}' there", value, emit(back)),

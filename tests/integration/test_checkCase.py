@@ -36,7 +36,9 @@ probe = ("  front:\n", "  probe: { type: probes, points: [(0.5 0.5)], fields: [p
 refused_by_both("ProbeField", "system/controlDict", *probe, "'pressure' is not a field probes can sample")
 refused_by_both("RegionTypo", "0/U", "internalField", "regions:\n  wter: uniform (1 0)\ninternalField",
                 "regions.wter")
-refused_by_both("BadExpression", "0/U", "internalField:", "internalField: expression 2*q, 0\n#")
+# It reads as an expression, but is not a number on the particles: found only by evaluating it.
+refused_by_both("BadExpression", "0/U", "internalField:", "internalField: expression sqrt(x-10), 0\n#",
+                "the expression 'sqrt(x-10), 0' is not finite at")
 
 
 def warned(name, path, old, new, pattern, *args):
@@ -51,7 +53,7 @@ def warned(name, path, old, new, pattern, *args):
 
 out = warned("ThinWalls", "system/sphSchemes", "type: virtualRepulsive", "type: adami",
              "wall region 'tank' has 1 row")
-check("layers: 3 or more" in out, "and says how many layers the kernel needs")
+check("use layers: 2 or more" in out, "and says how many layers the kernel needs (surface rows at k dx reach 2.17 dx)")
 warned("Overlap", "system/particleDict", "min:   (0 0)", "min:   (-0.012 -0.012)",
        "closer than dx/2 to a wall particle")
 warned("ProbeOutside", "system/controlDict", "  front:\n", "  probe: { type: probes, points: [(0.5 0.5), (9 1)], fields: [p] }\n  front:\n",

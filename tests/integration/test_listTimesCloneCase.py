@@ -24,7 +24,8 @@ def lines(output):
 check(lines(run("listTimes", case)) == ["0.05", "0.1"], "listTimes: the written times in order")
 check(lines(run("listTimes", case, "-withZero")) == ["0", "0.05", "0.1"], "listTimes -withZero adds 0")
 check(lines(run("listTimes", case, "-latestTime")) == ["0.1"], "listTimes -latestTime: the newest")
-out = run("listTimes", os.path.join(WORK_DIR, "noSuchCase"), expect=1)
+os.makedirs(os.path.join(WORK_DIR, "notACase"), exist_ok=True)
+out = run("listTimes", os.path.join(WORK_DIR, "notACase"), expect=1)
 check("is not a case" in out and "-case" in out, "listTimes on a folder that is not a case says so")
 
 # cloneCase: the inputs, not the results; -latestTime adds the newest time.

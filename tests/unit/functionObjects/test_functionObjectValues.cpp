@@ -214,7 +214,8 @@ TEST(Probes, InterpolateWithTheCaseKernel)
     const std::string entry = "  probe: { type: probes, points: [(0.04 0)], fields: [p] }\n";
     const double cubic = sampleOnce<2>(entry, p, "cubicSpline").at(0);
     const double wendland = sampleOnce<2>(entry, p, "wendlandC2").at(0);
-    EXPECT_NEAR(cubic, expected(CubicSpline<2>(p.h)), 1e-9);
-    EXPECT_NEAR(wendland, expected(WendlandC2<2>(p.h)), 1e-9);
+    // The .dat file holds 10 significant digits.
+    EXPECT_NEAR(cubic, expected(CubicSpline<2>(p.h)), 1e-9 * std::fabs(cubic));
+    EXPECT_NEAR(wendland, expected(WendlandC2<2>(p.h)), 1e-9 * std::fabs(wendland));
     EXPECT_GT(std::fabs(cubic - wendland), 1.0) << "the two kernels should weigh these particles differently";
 }
