@@ -70,7 +70,8 @@ std::string replaceAll(std::string text, const std::string& from, const std::str
 std::string expects(const CLI::Option& option)
 {
     if (option.get_type_size_max() == 0) return "no value (it is a flag): " + option.get_description();
-    const std::string type = option.get_type_name();
+    std::string type = option.get_type_name();
+    type = type.substr(0, type.find(':')); // "INT:INT >= 1": the range is in the message already
     return fmt::format("a value{}: {}", type.empty() ? "" : " (" + type + ")", option.get_description());
 }
 
@@ -101,6 +102,12 @@ std::optional<std::string> commandLineError(CLI::App& app, int argc, char** argv
         app.parse(static_cast<int>(arguments.size()), pointers.data());
     } catch (const CLI::ParseError& e) {
         if (e.get_exit_code() == 0) throw; // -help, -version: for the caller to print
+        if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
+            const std::string text = e.what();
+            return fmt::format("{}: unexpected argument{} '{}': not an option, nor the value of one\n    hint: {}",
+                               name, text.find("arguments were") != std::string::npos ? "s" : "",
+                               text.substr(text.find(": ") + 2), help);
+        }
         // The option the message is about: the longest "--name" it mentions.
         const CLI::Option* about = nullptr;
         std::size_t longest = 0;

@@ -202,14 +202,22 @@ namespace {
 void checkSmoothingLength(const Dictionary& dict, ParticleSettings& settings)
 {
     const double hdx = settings.hdx;
-    const double neighbours = settings.dimension == 2 ? std::numbers::pi * std::pow(2.0 * hdx, 2)
-                                                      : 4.0 / 3.0 * std::numbers::pi * std::pow(2.0 * hdx, 3);
+    // Particles within the support 2h of one on a lattice of spacing dx, itself left out.
+    const double reach = 2.0 * hdx;
+    const double neighbours =
+        std::max(0.0, (settings.dimension == 2 ? std::numbers::pi * reach * reach
+                                               : 4.0 / 3.0 * std::numbers::pi * std::pow(reach, 3)) -
+                          1.0);
     if (hdx < 1.0)
         dict.fail("hdx",
                   fmt::format("hdx {} makes h = {:.3g} m smaller than the spacing dx = {:.3g} m: the kernel support "
-                              "(2h) then holds about {:.0f} particles, too few for the SPH sums (they need the "
-                              "neighbours within 2h)",
-                              hdx, hdx * settings.dx, settings.dx, neighbours),
+                              "2h = {:.3g} dx then holds {}, too few for the SPH sums (at the usual hdx 1.333 it "
+                              "holds about {:.0f})",
+                              hdx, hdx * settings.dx, settings.dx, reach,
+                              reach <= 1.0 ? std::string("no neighbour (the nearest particle is dx away)")
+                                           : fmt::format("about {:.0f} neighbours", neighbours),
+                              settings.dimension == 2 ? std::numbers::pi * 2.666 * 2.666 - 1.0
+                                                      : 4.0 / 3.0 * std::numbers::pi * std::pow(2.666, 3) - 1.0),
                   "use hdx >= 1; 1.0 to 2.0 is the usual range, 1.333 the common choice (eq. 33 of the paper)");
     if (hdx > 2.0)
         settings.warnings.push_back(fmt::format(

@@ -75,3 +75,10 @@ TEST(CommandLine, NegativeNumbersAreValuesNotOptions)
 {
     EXPECT_TRUE(mentions(parse({"-threads", "-2"}).error, "expected a whole number >= 1, got '-2'"));
 }
+
+TEST(CommandLine, UnexpectedArgumentIsNamed)
+{
+    const auto p = parse({"-case", "a", "b"});
+    EXPECT_TRUE(mentions(p.error, "wcsph: unexpected argument 'b'")) << p.error.value_or("no error");
+    EXPECT_FALSE(mentions(p.error, "following argument")) << *p.error;
+}
