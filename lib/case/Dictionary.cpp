@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 namespace marea {
@@ -129,35 +129,71 @@ std::string trimmed(const std::string& text)
     return text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
 }
 
+// The length of the OpenFOAM keyword ([A-Za-z_][A-Za-z0-9_.]*) at the start of text; 0 if none.
+std::size_t keywordLength(const std::string& text)
+{
+    const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; };
+    if (text.empty() || !(std::isalpha(static_cast<unsigned char>(text[0])) || text[0] == '_')) return 0;
+    std::size_t k = 1;
+    while (k < text.size() && word(text[k])) ++k;
+    return k;
+}
+
+// "endTime 0.5;" (a trailing // comment allowed): the key and the value; nothing else.
+bool openFoamEntry(const std::string& line, std::string& key, std::string& value)
+{
+    const std::string body = trimmed(line);
+    const std::size_t k = keywordLength(body);
+    if (k == 0 || k == body.size() || (body[k] != ' ' && body[k] != '\t')) return false;
+    std::string rest = body.substr(k);
+    if (const auto comment = rest.find("//"); comment != std::string::npos) rest.erase(comment);
+    rest = trimmed(rest);
+    if (rest.size() < 2 || rest.back() != ';') return false;
+    value = trimmed(rest.substr(0, rest.size() - 1));
+    if (value.empty() || value.find_first_of(":#;") != std::string::npos) return false;
+    key = body.substr(0, k);
+    return true;
+}
+
+// "name" or "name {" alone on a line: the name, and whether the brace is there.
+bool openFoamName(const std::string& line, std::string& name, bool& brace)
+{
+    std::string body = trimmed(line);
+    brace = !body.empty() && body.back() == '{';
+    if (brace) body = trimmed(body.substr(0, body.size() - 1));
+    if (body.empty() || keywordLength(body) != body.size()) return false;
+    name = body;
+    return true;
+}
+
 // OpenFOAM's dictionary syntax, which users of OpenFOAM type out of habit: "endTime 0.5;",
 // sub-dictionaries in { }, // comments. YAML reads such lines as text and fails later, on
 // another line or with a message about YAML; this names the line and the YAML spelling.
 // An entry line is recognised always (no YAML value line looks like it); braces and //
-// only when the YAML did not parse, since "{" may open a YAML flow map.
+// only when the YAML did not parse, since "{" may open a YAML flow map. Plain string work,
+// no std::regex: libstdc++'s regex recurses per character and overflows on a long line.
 void rejectOpenFoamSyntax(const std::string& text, const std::string& file, bool yamlFailed)
 {
-    static const std::regex entry(R"(^\s*([A-Za-z_][A-Za-z0-9_.]*)\s+([^:#;]*[^:#;\s])\s*;\s*(//.*)?$)");
-    static const std::regex named(R"(^\s*([A-Za-z_][A-Za-z0-9_.]*)\s*(\{)?\s*$)");
     std::istringstream in(text);
     std::string line, previous;
     for (int number = 1; std::getline(in, line); ++number, previous = line) {
-        std::smatch m;
-        if (std::regex_match(line, m, entry))
-            throw InputError(
-                file, number, m[1],
-                fmt::format("'{}' is OpenFOAM syntax; marea's dictionaries are YAML", trimmed(line)),
-                fmt::format("write it as '{}: {}' (a colon after the key, no ';')", m[1].str(), m[2].str()));
+        std::string key, value;
+        if (openFoamEntry(line, key, value))
+            throw InputError(file, number, key,
+                             fmt::format("'{}' is OpenFOAM syntax; marea's dictionaries are YAML", trimmed(line)),
+                             fmt::format("write it as '{}: {}' (a colon after the key, no ';')", key, value));
         if (!yamlFailed) continue;
         const std::string body = trimmed(line);
         if (body.rfind("//", 0) == 0 || body.rfind("/*", 0) == 0)
             throw InputError(file, number, "",
                              "'" + body.substr(0, 2) + "' starts an OpenFOAM comment; marea's dictionaries are YAML",
                              "start a comment with '#' (and drop the FoamFile header)");
-        const bool opens = body == "{" || (std::regex_match(line, m, named) && m[2].matched);
-        if (opens || body == "}" || body == "};") {
-            std::string name = m.size() > 1 && m[1].matched ? m[1].str() : std::string();
-            if (name.empty() && std::regex_match(previous, m, named)) name = m[1].str();
-            if (name.empty()) name = "name";
+        std::string name;
+        bool brace = false;
+        const bool namedBrace = openFoamName(line, name, brace) && brace;
+        if (namedBrace || body == "{" || body == "}" || body == "};") {
+            bool previousBrace = false;
+            if (!namedBrace && !openFoamName(previous, name, previousBrace)) name = "name";
             throw InputError(
                 file, number, "",
                 fmt::format("'{}' is an OpenFOAM sub-dictionary brace; marea's dictionaries are YAML", body),

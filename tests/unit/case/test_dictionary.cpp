@@ -213,3 +213,11 @@ TEST(Dictionary, OpenFoamBracesAndCommentsNameTheirLine)
     // YAML flow maps over lines are not OpenFOAM braces.
     EXPECT_NO_THROW(Dictionary::fromString("front: {\n  type: surgeFront\n}\n", "system/controlDict"));
 }
+
+TEST(Dictionary, LongLinesAreReadWithoutRecursion)
+{
+    const std::string word(200000, 'a');
+    EXPECT_EQ(Dictionary::fromString("title: " + word + "\n", "c").getString("title"), word);
+    const auto e = errorOf([&] { Dictionary::fromString("title " + word + ";\n", "c"); });
+    EXPECT_EQ(e.key(), "title");
+}
