@@ -45,6 +45,15 @@ std::vector<std::string> longNames(const CLI::App& app)
     return names;
 }
 
+// One-letter names (-n), which CLI11 reads with one dash as they are.
+std::vector<std::string> shortNames(const CLI::App& app)
+{
+    std::vector<std::string> names;
+    for (const CLI::Option* option : app.get_options())
+        for (const auto& name : option->get_snames()) names.push_back(name);
+    return names;
+}
+
 bool isNumber(const std::string& text)
 {
     double value = 0.0;
@@ -83,6 +92,7 @@ std::optional<std::string> commandLineError(CLI::App& app, int argc, char** argv
     const std::string name = program.substr(program.find_last_of('/') + 1);
     const std::string help = fmt::format("see '{} -help' for the options and what they take", name);
     const std::vector<std::string> names = longNames(app);
+    const std::vector<std::string> letters = shortNames(app);
 
     // An option CLI11 does not know reaches it as an "extra" argument; say which one it is and
     // the nearest known one before CLI11 reads anything.
@@ -92,6 +102,7 @@ std::optional<std::string> commandLineError(CLI::App& app, int argc, char** argv
         const std::string word = arg.substr(arg.find_first_not_of('-'));
         const std::string key = word.substr(0, word.find('='));
         if (std::find(names.begin(), names.end(), key) != names.end()) continue;
+        if (arg[1] != '-' && std::find(letters.begin(), letters.end(), key) != letters.end()) continue;
         return fmt::format("{}: unknown option '{}'\n    hint: did you mean '-{}'? the options are {}; {}", name, arg,
                            nearestWord(key, names), optionList(names), help);
     }
@@ -122,7 +133,9 @@ std::optional<std::string> commandLineError(CLI::App& app, int argc, char** argv
         const std::string option = "-" + about->get_lnames().front();
         // CLI11 starts its messages with the option's name, or names it inside.
         if (problem.rfind(option + ": ", 0) == 0) problem = problem.substr(option.size() + 2);
-        return fmt::format("{}: option {}: {}\n    {} takes {}\n    hint: {}", name, option, problem, option,
+        const auto& letters = about->get_snames();
+        const std::string spelled = letters.empty() ? option : fmt::format("{} (-{})", option, letters.front());
+        return fmt::format("{}: option {}: {}\n    {} takes {}\n    hint: {}", name, spelled, problem, option,
                            expects(*about), help);
     }
     return std::nullopt;

@@ -3,6 +3,8 @@
 // write. Prints the median of the repeats in seconds.
 //
 //   benchmarkOutput [-n particles] [-r repeats] [-l levels, e.g. 1,6,9] [-d scratch dir]
+// (or -particles, -repeats, -levels, -directory)
+#include "case/CommandLine.hpp"
 #include "formats/StateFile.hpp"
 #include "formats/TimeDirectoryWriter.hpp"
 #include "formats/VtpWriter.hpp"
@@ -92,15 +94,6 @@ marea::TimeDirectoryData makeContent(std::size_t n)
     return content;
 }
 
-std::vector<int> parseLevels(const std::string& text)
-{
-    std::vector<int> levels;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) levels.push_back(std::stoi(item));
-    return levels;
-}
-
 } // namespace
 
 int main(int argc, char** argv)
@@ -109,22 +102,16 @@ int main(int argc, char** argv)
     int repeats = 3;
     std::vector<int> levels{1, 6};
     fs::path scratch = fs::temp_directory_path() / "marea-benchmarkOutput";
-    for (int i = 1; i + 1 < argc; i += 2) {
-        const std::string option = argv[i];
-        const std::string value = argv[i + 1];
-        if (option == "-n")
-            n = std::stoul(value);
-        else if (option == "-r")
-            repeats = std::max(1, std::stoi(value));
-        else if (option == "-l")
-            levels = parseLevels(value);
-        else if (option == "-d")
-            scratch = value;
-        else {
-            std::fprintf(stderr, "unknown option %s\n", option.c_str());
-            return 2;
-        }
-    }
+    CLI::App app{"benchmarkOutput: times writing the output of a run (fluid.vtp at zlib levels, state.h5, a "
+                 "time directory) for n particles."};
+    app.add_option("-n,--particles", n, "particles (default 1000000)")->check(marea::wholeNumberAtLeast(1));
+    app.add_option("-r,--repeats", repeats, "repeats; the figures are their median (default 3)")
+        ->check(marea::wholeNumberAtLeast(1));
+    app.add_option("-l,--levels", levels, "zlib levels of fluid.vtp, e.g. 1,6 (default 1,6)")
+        ->delimiter(',')
+        ->check(CLI::Range(0, 9));
+    app.add_option("-d,--directory", scratch, "scratch directory, removed at the end");
+    if (const auto status = marea::parseCommandLine(app, argc, argv)) return *status;
 
     try {
         fs::remove_all(scratch);

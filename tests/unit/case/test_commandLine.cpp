@@ -82,3 +82,15 @@ TEST(CommandLine, UnexpectedArgumentIsNamed)
     EXPECT_TRUE(mentions(p.error, "wcsph: unexpected argument 'b'")) << p.error.value_or("no error");
     EXPECT_FALSE(mentions(p.error, "following argument")) << *p.error;
 }
+
+TEST(CommandLine, OneLetterOptionsAreKnown)
+{
+    int n = 0;
+    CLI::App app{"test"};
+    app.add_option("-n,--particles", n, "particles")->check(wholeNumberAtLeast(1));
+    std::vector<std::string> args{"benchmarkOutput", "-n", "5"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    EXPECT_FALSE(commandLineError(app, 3, argv.data()));
+    EXPECT_EQ(n, 5);
+}
