@@ -12,7 +12,7 @@ class FieldStatistics : public TabulatedFunctionObject<Dim> {
 public:
     static constexpr const char* typeName = "fieldStatistics";
 
-    FieldStatistics(const FunctionObjectSettings& settings, const std::vector<Region>& regions);
+    FieldStatistics(const FunctionObjectSettings& settings, const FunctionObjectCase& on);
 
 private:
     void sample(const ParticleSet<Dim>& particles, std::vector<double>& values) override;

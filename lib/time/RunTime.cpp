@@ -38,8 +38,8 @@ RunTime<Dim>::RunTime(const CaseSetup& setup, Simulation<Dim>& simulation, const
       wallStart_(std::chrono::steady_clock::now()), startTime_(simulation.time()), firstStep_(simulation.step())
 {
     // Validated (and their files opened) only once everything else is known to be good.
-    functions_ =
-        makeFunctionObjects<Dim>(setup.control.functions, setup.caseDir, startTime_, simulation.particles().regions);
+    functions_ = makeFunctionObjects<Dim>(setup.control.functions, setup.caseDir, startTime_,
+                                          {simulation.particles().regions, simulation.formulation().models.kernel});
     auto formulation = simulation_.formulation().describe();
     formulation.emplace_back("Integrator", simulation_.integrator().describe());
     printRunHeader(log_, setup_, simulation_.particles(), start_.commandLine, formulation);
