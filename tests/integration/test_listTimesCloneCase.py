@@ -40,8 +40,15 @@ check(os.path.exists(f"{clone}/constant/particles.h5"), "the clone has the gener
 out = run("cloneCase", case, clone, expect=1)
 check("exists" in out and "-force" in out, "cloneCase refuses an existing target, naming -force")
 run("cloneCase", case, clone, "-force")
-out = run("cloneCase", case, f"{case}/inside", expect=1)
-check("inside one another" in out and not os.path.exists(f"{case}/inside"), "cloneCase refuses a target inside")
+# A target inside the source is a variant of it (circularPatch keeps its three that way): the
+# inputs are copied, never the target into itself. A source inside the target is refused:
+# -force would remove the source with the target.
+run("cloneCase", case, f"{case}/inside")
+check(sorted(os.listdir(f"{case}/inside")) == expected, "cloneCase makes a variant inside the case, inputs only")
+out = run("cloneCase", f"{case}/inside", case, "-force", expect=1)
+check("lies inside the target" in out and os.path.isdir(f"{case}/inside/system"),
+      "cloneCase refuses a source inside the target, and removes nothing")
+shutil.rmtree(f"{case}/inside")
 check(not [n for n in os.listdir(WORK_DIR) if n.endswith(".cloning")], "no half-made clone is left")
 
 run("cloneCase", case, restart, "-latestTime")
@@ -62,6 +69,7 @@ left = sorted(os.listdir(case))
 check("0.05" not in left and "0.1" not in left, "the written times are gone")
 check(all(n in left for n in ["0", "0.1x", "0.2", ".0.15.writing", "constant", "system"]),
       f"0/, the files and folders that are not time directories stay: {left}")
-check(os.listdir(f"{case}/0") and read_pvd(f"{case}/listTimesCloneCase.pvd") == [],
-      "0/ keeps its fields and the .pvd lists no time")
+check(os.listdir(f"{case}/0") and sorted(f for _, _, f in read_pvd(f"{case}/listTimesCloneCase.pvd"))
+      == ["initialState/fluid.vtp", "initialState/walls.vtp"],
+      "0/ keeps its fields and the .pvd lists no written time, only the start state at 0")
 check(lines(run("listTimes", case, "-rm")) == [], "listTimes -rm with nothing to remove removes nothing")
