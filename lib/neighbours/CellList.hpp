@@ -128,8 +128,9 @@ public:
     {
         const Vector<Dim>* const x = positions_->data();
         const double radius2 = radius2_;
-        forEachCandidate(point, [&](std::size_t j, const Vector<Dim>& shift) {
-            const Vector<Dim> rij = point - (x[j] + shift);
+        const Vector<Dim> xi = point; // a local: the compiler keeps it in registers
+        forEachCandidate(xi, [&](std::size_t j, const Vector<Dim>& shift) {
+            const Vector<Dim> rij = xi - (x[j] + shift);
             const double r2 = rij.squaredNorm();
             if (r2 < radius2) f(j, rij, std::sqrt(r2));
         });

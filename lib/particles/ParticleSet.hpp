@@ -13,6 +13,13 @@
 
 namespace marea {
 
+// The ranges of a particle set as a small value, for the hot loops to hold in registers.
+struct ParticleRanges {
+    IndexRange fluid, walls;
+    // Is neighbour j a fluid particle? (With ghosts: the owned or the ghost fluid.)
+    bool isFluid(std::size_t j) const { return j < fluid.end; }
+};
+
 template <int Dim>
 struct ParticleSet {
     std::vector<Vector<Dim>> position;
@@ -38,6 +45,7 @@ struct ParticleSet {
     IndexRange fluid() const { return {0, fluidCount}; }
     IndexRange walls() const { return {fluidCount, size()}; }
     IndexRange all() const { return {0, size()}; }
+    ParticleRanges ranges() const { return {fluid(), walls()}; }
 };
 
 } // namespace marea
