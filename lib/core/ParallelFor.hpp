@@ -29,6 +29,18 @@ void parallelForDynamic(IndexRange range, F&& f)
     for (std::ptrdiff_t i = begin; i < end; ++i) f(static_cast<std::size_t>(i));
 }
 
+// The largest f(i) over range (0 when empty), in equal blocks per thread.
+template <class F>
+double parallelMax(IndexRange range, F&& f)
+{
+    const std::ptrdiff_t begin = static_cast<std::ptrdiff_t>(range.begin);
+    const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(range.end);
+    double largest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : largest)
+    for (std::ptrdiff_t i = begin; i < end; ++i) largest = std::max(largest, f(static_cast<std::size_t>(i)));
+    return largest;
+}
+
 // The largest f(i) over range (0 when empty), with the neighbour loops' schedule. A maximum is
 // exact, so it does not depend on the thread count.
 template <class F>

@@ -115,7 +115,7 @@ TimeStepChoice Simulation<Dim>::timeStep(const ControlSettings& control)
     TimeStepInputs inputs = stepInputs_;
     inputs.maxCo = control.maxCo;
     inputs.maxDeltaT = control.maxDeltaT;
-    const TimeStepChoice limit = chooseTimeStep(inputs, maxFluidSpeed(), rates_.maxAcceleration);
+    const TimeStepChoice limit = chooseTimeStep(inputs, maxFluidSpeed(), communicator_.max(rates_.maxAcceleration));
     if (control.adjustTimeStep) {
         fixedOver_.reset();
         return limit;
@@ -201,7 +201,7 @@ void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
     {
         const PhaseTimer timer(phases_.neighbourSearch);
         if (cells_.periodic())
-            for (std::size_t i = 0; i < particles_.fluidCount; ++i) cells_.wrap(particles_.position[i]);
+            parallelFor(particles_.fluid(), [&](std::size_t i) { cells_.wrap(particles_.position[i]); });
         buildCells();
     }
     const PhaseTimer timer(phases_.pairLoops);
@@ -228,11 +228,11 @@ void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
 template <int Dim>
 double Simulation<Dim>::maxFluidSpeed() const
 {
-    double speed2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : speed2)
-    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(particles_.fluidCount); ++i)
-        speed2 = std::max(speed2, particles_.velocity[static_cast<std::size_t>(i)].squaredNorm());
-    return std::sqrt(speed2);
+    // A maximum is exact, so the thread count does not change it; with a domain decomposition
+    // it is the global one (parallel/Communicator).
+    const double speed2 =
+        parallelMax(particles_.fluid(), [&](std::size_t i) { return particles_.velocity[i].squaredNorm(); });
+    return std::sqrt(communicator_.max(speed2));
 }
 
 template <int Dim>

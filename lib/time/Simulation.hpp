@@ -6,6 +6,7 @@
 #include "formats/TimeDirectoryWriter.hpp"
 #include "formulation/Formulation.hpp"
 #include "neighbours/CellList.hpp"
+#include "parallel/Communicator.hpp"
 #include "particles/ParticleSet.hpp"
 #include "particles/Reordering.hpp"
 #include "time/IntegratorRegistry.hpp"
@@ -118,6 +119,7 @@ private:
     Vector<Dim> domainMin_, domainMax_;
     Formulation<Dim> formulation_;
     IntegratorChoice integratorChoice_;
+    Communicator communicator_; // the global reductions of the time step
     CellList<Dim> cells_;
     RateFields<Dim> rates_;
     AnyIntegrator<Dim> integrator_;

@@ -171,11 +171,10 @@ double countFluidPairs(const ParticleSet<2>& p, const DomainBounds& domain, doub
     for (std::size_t d = 0; d < domain.periodic.size() && d < 2; ++d) periodic[d] = domain.periodic[d] != 0;
     CellList<2> cells(lower, upper, radius, periodic);
     if (cells.build(p.position)) throw std::runtime_error("a generated particle lies outside the domain");
-    const double radius2 = radius * radius;
     double pairs = 0.0;
     for (std::size_t i = 0; i < p.fluidCount; ++i)
-        cells.forEachCandidate(p.position[i], [&](std::size_t j, const Vector<2>& shift) {
-            if (j != i && (p.position[i] - (p.position[j] + shift)).squaredNorm() < radius2) pairs += 1.0;
+        cells.forEachNeighbour(p.position[i], [&](std::size_t j, const Vector<2>&, double) {
+            if (j != i) pairs += 1.0;
         });
     return pairs;
 }
