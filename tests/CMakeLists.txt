@@ -6,6 +6,8 @@ find_program(MAREA_LINT_PYTHON NAMES python3 REQUIRED)
 function(marea_add_unit_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE marea marea_warnings GTest::gtest GTest::gtest_main)
+  # The helpers shared by the unit tests of several modules (InputErrorTesting.hpp).
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests/unit")
   # One OpenMP thread: ctest runs tests side by side on the machine's cores.
   gtest_discover_tests(${name} PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -42,17 +42,14 @@ private:
     void advance(ParticleSet<Dim>& p, double dt, const RateFields<Dim>& rates, double floor)
     {
         const auto& s = start_;
-        const std::ptrdiff_t nFluid = static_cast<std::ptrdiff_t>(p.fluidCount);
         const bool thermal = !p.temperature.empty();
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t ii = 0; ii < nFluid; ++ii) {
-            const std::size_t i = static_cast<std::size_t>(ii);
+        parallelFor(p.fluid(), [&](std::size_t i) {
             const Vector<Dim> vHalf = s.velocity[i] + (0.5 * dt) * rates.acceleration[i];
             p.velocity[i] = s.velocity[i] + dt * rates.acceleration[i];
             p.density[i] = s.density[i] + dt * rates.densityRate[i];
             p.position[i] = s.position[i] + dt * advectionVelocity(p, rates, i, vHalf);
             if (thermal) p.temperature[i] = s.temperature[i] + dt * rates.temperatureRate[i];
-        }
+        });
         advanceWallDensity(p, s, dt, rates, floor);
     }
 

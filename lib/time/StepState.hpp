@@ -1,5 +1,6 @@
 #pragma once
 // The evolving fields saved at the start of a step, which the integrators advance from.
+#include "core/ParallelFor.hpp"
 #include "particles/ParticleSet.hpp"
 #include "sph/PairTerms.hpp"
 
@@ -39,12 +40,8 @@ template <int Dim>
 void setTransportCorrection(ParticleSet<Dim>& p, const RateFields<Dim>& rates, double dt)
 {
     if (p.transportCorrection.empty()) return;
-    const std::ptrdiff_t nFluid = static_cast<std::ptrdiff_t>(p.fluidCount);
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t ii = 0; ii < nFluid; ++ii) {
-        const std::size_t i = static_cast<std::size_t>(ii);
-        p.transportCorrection[i] = (0.5 * dt) * rates.backgroundAcceleration[i];
-    }
+    parallelFor(p.fluid(),
+                [&](std::size_t i) { p.transportCorrection[i] = (0.5 * dt) * rates.backgroundAcceleration[i]; });
 }
 
 // The velocity a fluid particle moves with, given its velocity v: v plus the XSPH correction
@@ -64,8 +61,8 @@ template <int Dim>
 void advanceWallDensity(ParticleSet<Dim>& p, const StepState<Dim>& from, double dt, const RateFields<Dim>& rates,
                         double floor)
 {
-    for (std::size_t i = p.fluidCount; i < p.size(); ++i)
-        p.density[i] = std::max(from.density[i] + dt * rates.densityRate[i], floor);
+    parallelFor(p.walls(),
+                [&](std::size_t i) { p.density[i] = std::max(from.density[i] + dt * rates.densityRate[i], floor); });
 }
 
 } // namespace marea

@@ -17,30 +17,25 @@ public:
     void step(ParticleSet<Dim>& p, double dt, double wallDensityFloor, RateFields<Dim>& rates, Evaluate&& evaluate)
     {
         start_.save(p);
-        const std::ptrdiff_t nFluid = static_cast<std::ptrdiff_t>(p.fluidCount);
         const bool thermal = !p.temperature.empty();
         const double half = 0.5 * dt;
         setTransportCorrection(p, rates, dt);
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t ii = 0; ii < nFluid; ++ii) {
-            const std::size_t i = static_cast<std::size_t>(ii);
+        parallelFor(p.fluid(), [&](std::size_t i) {
             p.position[i] += half * advectionVelocity(p, rates, i, p.velocity[i]);
             p.velocity[i] += half * rates.acceleration[i];
             p.density[i] += half * rates.densityRate[i];
             if (thermal) p.temperature[i] += half * rates.temperatureRate[i];
-        }
+        });
         advanceWallDensity(p, start_, half, rates, wallDensityFloor);
         evaluate(rates);
         setTransportCorrection(p, rates, dt);
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t ii = 0; ii < nFluid; ++ii) {
-            const std::size_t i = static_cast<std::size_t>(ii);
+        parallelFor(p.fluid(), [&](std::size_t i) {
             p.velocity[i] = start_.velocity[i] + dt * rates.acceleration[i];
             p.position[i] += half * advectionVelocity(p, rates, i, p.velocity[i]);
             const double eps = -rates.densityRate[i] / p.density[i] * dt;
             p.density[i] = start_.density[i] * (2.0 - eps) / (2.0 + eps);
             if (thermal) p.temperature[i] = start_.temperature[i] + dt * rates.temperatureRate[i];
-        }
+        });
         advanceWallDensity(p, start_, dt, rates, wallDensityFloor);
     }
 
@@ -54,10 +49,7 @@ public:
     void record(StateFileView&) const {}
 
     // The state at the start of the last step, for writing the last good state.
-    void restoreStart(ParticleSet<Dim>& p) const
-    {
-        start_.restore(p);
-    }
+    void restoreStart(ParticleSet<Dim>& p) const { start_.restore(p); }
 
 private:
     StepState<Dim> start_;

@@ -22,18 +22,15 @@ public:
         current_.save(p);
         const StepState<Dim>& base = correct ? current_ : previous_;
         const double span = correct ? dt : 2.0 * dt;
-        const std::ptrdiff_t nFluid = static_cast<std::ptrdiff_t>(p.fluidCount);
         const bool thermal = !p.temperature.empty();
         setTransportCorrection(p, rates, dt);
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t ii = 0; ii < nFluid; ++ii) {
-            const std::size_t i = static_cast<std::size_t>(ii);
+        parallelFor(p.fluid(), [&](std::size_t i) {
             p.position[i] +=
                 dt * advectionVelocity(p, rates, i, p.velocity[i]) + (0.5 * dt * dt) * rates.acceleration[i];
             p.velocity[i] = base.velocity[i] + span * rates.acceleration[i];
             p.density[i] = base.density[i] + span * rates.densityRate[i];
             if (thermal) p.temperature[i] = base.temperature[i] + span * rates.temperatureRate[i];
-        }
+        });
         advanceWallDensity(p, base, span, rates, wallDensityFloor);
         std::swap(previous_, current_);
     }
@@ -51,10 +48,7 @@ public:
     }
 
     // The state at the start of the last step, for writing the last good state.
-    void restoreStart(ParticleSet<Dim>& p) const
-    {
-        previous_.restore(p);
-    }
+    void restoreStart(ParticleSet<Dim>& p) const { previous_.restore(p); }
 
     // For state.h5: the fields one step back and the step count, which the next steps use.
     void record(StateFileView& state) const

@@ -1,5 +1,6 @@
 // Dictionary errors: every kind of bad input names the file, the line, the key and what
 // was expected.
+#include "InputErrorTesting.hpp"
 #include "case/ControlDict.hpp"
 #include "case/Dictionary.hpp"
 #include "case/PhysicalProperties.hpp"
@@ -14,17 +15,6 @@
 using namespace marea;
 
 namespace {
-
-InputError errorOf(const std::function<void()>& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e;
-    }
-    ADD_FAILURE() << "no InputError was thrown";
-    return InputError("", 0, "", "");
-}
 
 const char* goodControl = "application: wcsph\n"
                           "endTime: 1\n"

@@ -1,5 +1,6 @@
 // mareaDictionary's editing: an entry read, changed in place with the file's comments and
 // layout kept, and clear errors for what is not there or cannot be set.
+#include "InputErrorTesting.hpp"
 #include "case/DictionaryEditor.hpp"
 #include "core/InputError.hpp"
 
@@ -23,17 +24,6 @@ const std::string controlDict = "# the run\n"
                                 "  front:\n"
                                 "    type: surgeFront   # x of the foremost particle\n"
                                 "    writeInterval: 0.01\n";
-
-InputError errorOf(const std::function<void()>& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e;
-    }
-    ADD_FAILURE() << "no InputError was thrown";
-    return InputError("", 0, "", "");
-}
 
 DictionaryEditor editor()
 {

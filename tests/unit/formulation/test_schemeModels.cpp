@@ -1,5 +1,6 @@
 // system/sphSchemes read into model types: each model reads its own entries, and errors name the
 // file, line and key.
+#include "InputErrorTesting.hpp"
 #include "case/Dictionary.hpp"
 #include "core/InputError.hpp"
 #include "formulation/SchemeModels.hpp"
@@ -11,17 +12,6 @@
 using namespace marea;
 
 namespace {
-
-InputError errorOf(const std::function<void()>& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e;
-    }
-    ADD_FAILURE() << "no InputError thrown";
-    return InputError("", 0, "", "", "");
-}
 
 ModelContext waterContext()
 {

@@ -1,6 +1,7 @@
 #pragma once
 // What the function-object tests share: controlDict entries read the way the solver reads
 // them, a temporary case folder, and the rows of a .dat file.
+#include "InputErrorTesting.hpp"
 #include "case/ControlDict.hpp"
 #include "core/InputError.hpp"
 #include "functionObjects/FunctionObjects.hpp"
@@ -28,17 +29,6 @@ inline std::vector<FunctionObjectSettings> functionsOf(const std::string& entrie
                              "functions:\n" +
                              entries;
     return parseControlDict(Dictionary::fromString(text, "system/controlDict")).functions;
-}
-
-inline InputError errorOf(const std::function<void()>& f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e;
-    }
-    ADD_FAILURE() << "no InputError was thrown";
-    return InputError("", 0, "", "");
 }
 
 class TempCase {
