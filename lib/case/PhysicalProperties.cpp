@@ -14,18 +14,7 @@ PhysicalProperties parsePhysicalProperties(const Dictionary& dict)
     else
         p.nu = dict.getNumber("nu", 0.0, Range::nonNegative());
     p.c0 = dict.getNumber("c0", Range::positive());
-    if (auto eos = dict.optionalSubDict("equationOfState")) {
-        const std::string type = eos->getChoice("type", {"tait", "linear"});
-        if (type == "tait") {
-            eos->allowOnly({"type", "gamma", "backgroundPressure"});
-            p.eos = EquationOfStateType::tait;
-            p.gamma = eos->getNumber("gamma", 7.0, {1.0, 100.0});
-        } else {
-            eos->allowOnly({"type", "backgroundPressure"});
-            p.eos = EquationOfStateType::linear;
-        }
-        p.backgroundPressure = eos->getNumber("backgroundPressure", 0.0, Range::nonNegative());
-    }
+    p.equationOfState = dict.optionalSubDict("equationOfState");
     if (dict.has("Cv")) p.Cv = dict.getNumber("Cv", Range::positive());
     if (dict.has("k")) p.k = dict.getNumber("k", Range::nonNegative());
     return p;

@@ -8,15 +8,12 @@
 
 namespace marea {
 
-enum class EquationOfStateType { tait, linear };
-
 struct PhysicalProperties {
     double rho0 = 1000.0;
     double nu = 0.0; // kinematic viscosity; from mu / rho0 when mu is given
     double c0 = 0.0; // numerical speed of sound
-    EquationOfStateType eos = EquationOfStateType::tait;
-    double gamma = 7.0;
-    double backgroundPressure = 0.0;
+    // equationOfState: its model reads it (lib/formulation); none: Tait with gamma 7.
+    std::optional<Dictionary> equationOfState;
     std::optional<double> Cv; // specific heat, for the energy equation
     std::optional<double> k;  // thermal conductivity
 };

@@ -1,14 +1,16 @@
 #pragma once
-// The equation of state of constant/physicalProperties.
+// The equation of state of constant/physicalProperties: its model (Registries.hpp) reads its entries.
 #include "case/PhysicalProperties.hpp"
-#include "sph/EquationOfState.hpp"
+#include "formulation/Registries.hpp"
 
 namespace marea {
 
 inline AnyEquationOfState makeEquationOfState(const PhysicalProperties& p)
 {
-    if (p.eos == EquationOfStateType::linear) return LinearEquation{p.rho0, p.c0, p.backgroundPressure};
-    return TaitEquation{p.rho0, p.c0, p.gamma, p.backgroundPressure};
+    ModelContext c;
+    c.rho0 = p.rho0;
+    c.c0 = p.c0;
+    return EquationsOfState::read(p.equationOfState, TaitEquation::name, c, "constant/physicalProperties");
 }
 
 } // namespace marea

@@ -27,6 +27,7 @@ std::vector<std::pair<std::string, std::string>> Formulation<Dim>::describe() co
 {
     const SchemeModels& m = models;
     std::vector<std::pair<std::string, std::string>> lines;
+    lines.emplace_back("EOS", describeModel(eos));
     lines.emplace_back("Kernel", m.kernel);
     std::string density = m.summationDensity ? "summation" : "continuity";
     if (!std::holds_alternative<NoFilter>(m.filter)) density += ", " + describeModel(m.filter);

@@ -4,6 +4,8 @@
 // choice) and its name in one of these lists (docs/adding-a-model.md shows one, step by step).
 // Kernels are listed in sph/KernelRegistry.hpp, integrators in time/IntegratorRegistry.hpp.
 #include "formulation/ModelList.hpp"
+
+#include "sph/EquationOfState.hpp"
 #include "sph/density/DensityDiffusionModels.hpp"
 #include "sph/density/MlsFilter.hpp"
 #include "sph/density/NoFilter.hpp"
@@ -15,6 +17,7 @@
 #include "sph/viscosity/NoViscosity.hpp"
 #include "sph/walls/GeneralisedWalls.hpp"
 #include "sph/walls/VirtualWalls.hpp"
+#include <type_traits>
 
 namespace marea {
 
@@ -24,6 +27,9 @@ using WallModels = ModelList<VirtualRepulsiveWalls, VirtualWalls, RepulsiveWalls
 using DensityFilters = ModelList<NoFilter, ShepardFilter, MlsFilter>;
 using DensityDiffusions = ModelList<NoDensityDiffusion, MolteniColagrossiDiffusion, FourtakasDiffusion>;
 using EnergyModels = ModelList<NoEnergy, HeatConduction>;
+// Of constant/physicalProperties' equationOfState.
+using EquationsOfState = ModelList<TaitEquation, LinearEquation>;
+static_assert(std::is_same_v<EquationsOfState::Variant, AnyEquationOfState>);
 
 using AnyViscosity = Viscosities::Variant;
 using AnyWallModel = WallModels::Variant;

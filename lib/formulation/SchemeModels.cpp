@@ -1,5 +1,6 @@
 #include "formulation/SchemeModels.hpp"
 
+#include "formulation/EquationOfStateChoice.hpp"
 #include "sph/KernelRegistry.hpp"
 
 namespace marea {
@@ -67,9 +68,12 @@ ModelContext modelContextOf(const CaseSetup& setup, int dimension, double dx, do
     c.Cv = phys.Cv;
     c.k = phys.k;
     c.hasTemperatureField = setup.T.has_value();
-    const bool tait = phys.eos == EquationOfStateType::tait;
-    c.eosB = tait ? phys.c0 * phys.c0 * phys.rho0 / phys.gamma : phys.c0 * phys.c0 * phys.rho0;
-    c.eosGamma = tait ? phys.gamma : 1.0;
+    std::visit(
+        [&](const auto& eos) {
+            c.eosB = eos.B();
+            c.eosGamma = eos.hydrostaticGamma();
+        },
+        makeEquationOfState(phys));
     for (const Region& r : regions) {
         if (r.kind != ParticleKind::wall || r.placement == RegionPlacement::unknown) continue;
         c.latticeWalls = c.latticeWalls.value_or(false) || r.placement == RegionPlacement::lattice;

@@ -55,9 +55,8 @@ void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet
     fmt::print(log, "Threads     : {}\n", omp_get_max_threads());
     fmt::print(log, "Particles   : {} fluid, {} wall ({} in all), {}D\n", p.fluidCount, p.wallCount(), p.size(), Dim);
     fmt::print(log, "Spacing     : dx = {:.6g} m, h = {:.6g} m\n", p.dx, p.h);
-    fmt::print(log, "Fluid       : rho0 = {:.6g} kg/m^3, c0 = {:.6g} m/s, nu = {:.6g} m^2/s, EOS {}\n",
-               setup.physics.rho0, setup.physics.c0, setup.physics.nu,
-               setup.physics.eos == EquationOfStateType::tait ? "Tait" : "linear (Morris)");
+    fmt::print(log, "Fluid       : rho0 = {:.6g} kg/m^3, c0 = {:.6g} m/s, nu = {:.6g} m^2/s\n", setup.physics.rho0,
+               setup.physics.c0, setup.physics.nu);
     printGravity(log, setup, p);
     for (const auto& [label, text] : formulation) fmt::print(log, "{:<12}: {}\n", label, text);
     fmt::print(log, "Time step   : maxCo {}\n\n", setup.control.maxCo);

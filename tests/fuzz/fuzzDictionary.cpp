@@ -10,6 +10,7 @@
 #include "case/ParticleDict.hpp"
 #include "case/PhysicalProperties.hpp"
 #include "core/InputError.hpp"
+#include "formulation/EquationOfStateChoice.hpp"
 #include "formulation/SchemeModels.hpp"
 #include "time/IntegratorRegistry.hpp"
 
@@ -87,7 +88,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             marea::readSchemeModels(*dict, context);
             marea::readIntegratorChoice(*dict);
         });
-        expectOnlyInputError("parsePhysicalProperties", [&] { marea::parsePhysicalProperties(*dict); });
+        expectOnlyInputError("parsePhysicalProperties",
+                             [&] { marea::makeEquationOfState(marea::parsePhysicalProperties(*dict)); });
         expectOnlyInputError("parseParticleDict", [&] { marea::parseParticleDict(*dict, caseDir); });
     }
     // The readers without a parse function read their file: give them the same bytes.

@@ -2,7 +2,9 @@
 // file, line and key.
 #include "InputErrorTesting.hpp"
 #include "case/Dictionary.hpp"
+#include "case/PhysicalProperties.hpp"
 #include "core/InputError.hpp"
+#include "formulation/EquationOfStateChoice.hpp"
 #include "formulation/SchemeModels.hpp"
 
 #include <gtest/gtest.h>
@@ -152,4 +154,32 @@ TEST(SchemeModels, ModelsCheckThePhysicalPropertiesTheyNeed)
     c.hasTemperatureField = false;
     e = errorOf([&] { readSchemeModels(Dictionary::fromString("energy: { type: conduction }\n", "s"), c); });
     EXPECT_EQ(e.file(), "0/T");
+}
+
+TEST(SchemeModels, TheEquationOfStateReadsItsOwnEntries)
+{
+    auto eosOf = [](const std::string& text) {
+        return makeEquationOfState(parsePhysicalProperties(
+            Dictionary::fromString("rho0: 1000\nc0: 20\n" + text, "constant/physicalProperties")));
+    };
+    // Without the entry: Tait with gamma 7 (eq. 26 of the paper), B = c0^2 rho0 / gamma.
+    const auto tait = std::get<TaitEquation>(eosOf(""));
+    EXPECT_EQ(tait.gamma, 7.0);
+    EXPECT_EQ(tait.B(), 20.0 * 20.0 * 1000.0 / 7.0);
+    EXPECT_EQ(tait.pressure(1000.0), 0.0);
+    const auto linear = std::get<LinearEquation>(eosOf("equationOfState: { type: linear, backgroundPressure: 5 }\n"));
+    EXPECT_EQ(linear.pressure(1000.0), 20.0 * 20.0 * 1000.0 + 5.0);
+    // gamma belongs to Tait only; a gamma below 1 is refused; both name the file, line and key.
+    auto e = errorOf([&] { eosOf("equationOfState: { type: linear, gamma: 7 }\n"); });
+    EXPECT_EQ(e.file(), "constant/physicalProperties");
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.key(), "equationOfState.gamma");
+    e = errorOf([&] { eosOf("equationOfState: { type: tait, gamma: 0.5 }\n"); });
+    EXPECT_EQ(e.key(), "equationOfState.gamma");
+    // Fourtakas' hydrostatic density difference takes B and gamma from the model.
+    CaseSetup setup;
+    setup.physics = parsePhysicalProperties(Dictionary::fromString("rho0: 1000\nc0: 20\n", "p"));
+    const ModelContext c = modelContextOf(setup, 2, 0.01, 0.0133);
+    EXPECT_EQ(c.eosB, tait.B());
+    EXPECT_EQ(c.eosGamma, 7.0);
 }
