@@ -5,8 +5,13 @@
 // With the transport velocity x moves with v~ = v + dt/2 a_b instead, a_b of the latest rates.
 // Wall particles keep their position and velocity; their density follows continuity and is
 // kept at or above rho0 so a wall never pulls fluid into it (as DualSPHysics does).
+#include "core/ModelEntries.hpp"
 #include "formats/StateFile.hpp"
+#include "sph/ModelContext.hpp"
 #include "time/StepState.hpp"
+
+#include <string>
+#include <vector>
 
 namespace marea {
 
@@ -54,6 +59,20 @@ private:
     }
 
     StepState<Dim> start_;
+};
+
+// sphSchemes' `integrator: { type: predictorCorrector }` (time/IntegratorRegistry.hpp).
+struct PredictorCorrectorScheme {
+    static constexpr const char* name = "predictorCorrector";
+    static std::vector<std::string> keys() { return {}; }
+    static PredictorCorrectorScheme read(const ModelEntries&, const ModelContext&) { return {}; }
+    std::string describe() const { return "predictor-corrector (Monaghan 1989)"; }
+    int evaluationsPerStep() const { return 2; } // its own and the one at the end of the step
+    template <int Dim>
+    PredictorCorrector<Dim> make() const
+    {
+        return {};
+    }
 };
 
 } // namespace marea

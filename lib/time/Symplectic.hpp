@@ -5,8 +5,13 @@
 //   rho^{n+1} = rho^n (2 - eps)/(2 + eps),  eps = -D^{n+1/2}/rho^{n+1/2} dt.
 // Second order and time reversible; one rate evaluation inside the step. With the transport
 // velocity each half drift adds v~ - v = dt/2 a_b of the latest rates.
+#include "core/ModelEntries.hpp"
 #include "formats/StateFile.hpp"
+#include "sph/ModelContext.hpp"
 #include "time/StepState.hpp"
+
+#include <string>
+#include <vector>
 
 namespace marea {
 
@@ -53,6 +58,20 @@ public:
 
 private:
     StepState<Dim> start_;
+};
+
+// sphSchemes' `integrator: { type: symplectic }` (time/IntegratorRegistry.hpp).
+struct SymplecticScheme {
+    static constexpr const char* name = "symplectic";
+    static std::vector<std::string> keys() { return {}; }
+    static SymplecticScheme read(const ModelEntries&, const ModelContext&) { return {}; }
+    std::string describe() const { return "symplectic position Verlet"; }
+    int evaluationsPerStep() const { return 2; }
+    template <int Dim>
+    Symplectic<Dim> make() const
+    {
+        return {};
+    }
 };
 
 } // namespace marea

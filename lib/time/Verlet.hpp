@@ -5,8 +5,13 @@
 // and every `correctEvery` steps a first-order step v^{n+1} = v^n + dt a^n (rho alike)
 // that keeps the two interleaved solutions from drifting apart. With the transport velocity
 // x also moves with v~ - v = dt/2 a_b^n.
+#include "core/ModelEntries.hpp"
 #include "formats/StateFile.hpp"
+#include "sph/ModelContext.hpp"
 #include "time/StepState.hpp"
+
+#include <string>
+#include <vector>
 
 namespace marea {
 
@@ -73,6 +78,28 @@ private:
     int correctEvery_;
     long long steps_ = 0;
     StepState<Dim> previous_, current_;
+};
+
+// sphSchemes' `integrator: { type: verlet, correctEvery }` (time/IntegratorRegistry.hpp).
+struct VerletScheme {
+    static constexpr const char* name = "verlet";
+    int correctEvery = 40; // DualSPHysics' VerletSteps
+
+    static std::vector<std::string> keys() { return {"correctEvery"}; }
+    static VerletScheme read(const ModelEntries& e, const ModelContext&)
+    {
+        return {e.integer("correctEvery", 40, 1, 1000000000)};
+    }
+    std::string describe() const
+    {
+        return "Verlet with a corrective step every " + std::to_string(correctEvery) + " steps";
+    }
+    int evaluationsPerStep() const { return 1; } // none of its own: the one at the end of the step
+    template <int Dim>
+    Verlet<Dim> make() const
+    {
+        return Verlet<Dim>{correctEvery};
+    }
 };
 
 } // namespace marea
