@@ -146,6 +146,16 @@ def region_box(case, region):
     return d.vector(f"regions/{region}/min"), d.vector(f"regions/{region}/max")
 
 
+def channel_gap(case, region="water"):
+    """The gap L of a plane channel flow: the height of the box region `region` of
+    system/particleDict, whose bottom the series puts at y = 0 (an error names the file otherwise)."""
+    low, high = region_box(case, region)
+    if low[1] != 0:
+        raise SystemExit(f"{case}/system/particleDict: the series puts the bottom plate at y = 0, "
+                         f"the region '{region}' starts at y = {low[1]:g}")
+    return high[1]
+
+
 def end_time(case):
     """endTime of system/controlDict, s."""
     return case_dictionary(case, "system/controlDict").number("endTime")

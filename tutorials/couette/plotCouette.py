@@ -29,7 +29,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
                                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
-from mareaPost import case_dictionary, channel_errors, field_value, kinematic_viscosity, region_box, report_channel  # noqa: E402
+from mareaPost import case_dictionary, channel_errors, channel_gap, field_value, kinematic_viscosity, report_channel  # noqa: E402
 
 TIMES = [0.0225, 0.1125, 0.225, 1.0]       # s, Morris's figure 3 (1 s: steady)
 
@@ -40,11 +40,7 @@ class Channel:
     x component of the wall region 'plate' in 0/U)."""
 
     def __init__(self, case):
-        low, high = region_box(case, "water")
-        if low[1] != 0:
-            raise SystemExit(f"{case}/system/particleDict: the series puts the bottom plate at y = 0, "
-                             f"the region 'water' starts at y = {low[1]:g}")
-        self.L = high[1]
+        self.L = channel_gap(case)
         self.nu = kinematic_viscosity(case)
         self.V = field_value(case_dictionary(case, "0/U"), "regions/plate")[0]
         self.peak = self.V

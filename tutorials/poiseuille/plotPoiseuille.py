@@ -30,7 +30,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
                                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
-from mareaPost import case_dictionary, channel_errors, kinematic_viscosity, region_box, report_channel  # noqa: E402
+from mareaPost import case_dictionary, channel_errors, channel_gap, kinematic_viscosity, report_channel  # noqa: E402
 
 TIMES = [0.0225, 0.1125, 0.225, 1.0]       # s, Morris's figure 2 (1 s: steady)
 
@@ -41,11 +41,7 @@ class Channel:
     x component of constant/g)."""
 
     def __init__(self, case):
-        low, high = region_box(case, "water")
-        if low[1] != 0:
-            raise SystemExit(f"{case}/system/particleDict: the series puts the bottom plate at y = 0, "
-                             f"the region 'water' starts at y = {low[1]:g}")
-        self.L = high[1]
+        self.L = channel_gap(case)
         self.nu = kinematic_viscosity(case)
         self.F = case_dictionary(case, "constant/g").vector("value")[0]
         self.peak = self.F * self.L**2 / (8 * self.nu)   # the steady centre velocity
