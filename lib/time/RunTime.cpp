@@ -66,6 +66,8 @@ void RunTime<Dim>::start()
     }
     for (auto& f : functions_) f->execute(simulation_.particles(), simulation_.time(), simulation_.step());
     warnFixedStep();
+    startSeconds_ = clockSeconds();
+    startPhases_ = simulation_.phases();
     fmt::print(log_, "Starting time loop\n\n");
 }
 
@@ -116,9 +118,10 @@ void RunTime<Dim>::step()
     if (std::fabs(simulation_.time() - stop) <= 1e-9 * dt) simulation_.landOn(stop);
     const double nextWrite = schedule_->nextWriteTime();
     if (std::fabs(simulation_.time() - nextWrite) <= 1e-9 * control_.writeInterval) simulation_.landOn(nextWrite);
+    const double functionsStart = clockSeconds();
     for (auto& f : functions_) f->execute(simulation_.particles(), simulation_.time(), simulation_.step());
-
     const double clock = clockSeconds();
+    functionSeconds_ += clock - functionsStart;
     const bool writeNow = schedule_->due(simulation_.time(), simulation_.step(), clock);
     if (writeNow || clock - lastReport_ >= 1.0) {
         lastReport_ = clock;
@@ -198,10 +201,27 @@ RunSummary RunTime<Dim>::end()
     RunSummary summary{t, simulation_.step() - firstStep_, writes_, wall, simulation_.phases()};
     if (stopReason_) fmt::print(log_, "\nStopped at time {:.9g} on {} (the last state is written)\n", t, stopReason_);
     fmt::print(log_, "\nExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", cpuSeconds(), wall);
+    printTimeShares(summary);
     fmt::print(log_, "{} steps, {:.3g} particle-steps/s\n\nEnd\n", summary.steps,
                static_cast<double>(summary.steps) * static_cast<double>(simulation_.particles().size()) /
                    std::max(wall, 1e-9));
     return summary;
+}
+
+// Where the clock time of the run went: the set-up before the loop (reading the case, the first
+// rates, the initial state), the steps by phase, the writes and the function objects.
+template <int Dim>
+void RunTime<Dim>::printTimeShares(const RunSummary& s) const
+{
+    const PhaseSeconds& p = s.phases;
+    const double neighbours = p.neighbourSearch - startPhases_.neighbourSearch;
+    const double pairs = p.pairLoops - startPhases_.pairLoops;
+    const double writes = p.output - startPhases_.output;
+    const double steps = s.wallSeconds - startSeconds_ - writes - functionSeconds_;
+    fmt::print(log_,
+               "ClockTime by part: start {:.2f} s (first rates, initial state), steps {:.2f} s (neighbour search "
+               "{:.2f}, pair loops {:.2f}, the rest {:.2f}), writes {:.2f} s, function objects {:.2f} s\n",
+               startSeconds_, steps, neighbours, pairs, steps - neighbours - pairs, writes, functionSeconds_);
 }
 
 template class RunTime<2>;

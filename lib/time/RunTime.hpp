@@ -62,6 +62,7 @@ private:
     void write();
     void purge();
     void report(double dt);
+    void printTimeShares(const RunSummary& summary) const;
     void warnFixedStep();
     double clockSeconds() const;
 
@@ -80,6 +81,11 @@ private:
     double startTime_ = 0.0;
     long long firstStep_ = 0;
     double lastReport_ = -1.0;
+    // Where the clock time went, for the summary at the end (besides Simulation::phases()).
+    double startSeconds_ = 0.0;    // from construction to the first step: header, first rates, initial state
+    PhaseSeconds startPhases_;     // the simulation's phases by then
+    double functionSeconds_ = 0.0; // function objects during the steps
+
     const char* criterion_ = "deltaT";
     const char* stopReason_ = nullptr;
     bool writeAtStop_ = true;
