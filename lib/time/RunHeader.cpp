@@ -1,5 +1,6 @@
 #include "time/RunHeader.hpp"
 
+#include <cstdlib>
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 #include <fmt/ranges.h>
@@ -52,7 +53,12 @@ void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet
     const auto& p = particles;
     if (!commandLine.empty()) fmt::print(log, "Exec        : {}\n", commandLine);
     fmt::print(log, "Case        : {}\n", std::filesystem::absolute(setup.caseDir).lexically_normal().string());
-    fmt::print(log, "Threads     : {}\n", omp_get_max_threads());
+    const char* spin = std::getenv("GOMP_SPINCOUNT");
+    const char* policy = std::getenv("OMP_WAIT_POLICY");
+    fmt::print(log, "Threads     : {}{}\n", omp_get_max_threads(),
+               policy ? fmt::format(", OMP_WAIT_POLICY={}", policy)
+               : spin ? fmt::format(", waiting GOMP_SPINCOUNT={}", spin)
+                      : std::string());
     fmt::print(log, "Particles   : {} fluid, {} wall ({} in all), {}D\n", p.fluidCount, p.wallCount(), p.size(), Dim);
     fmt::print(log, "Spacing     : dx = {:.6g} m, h = {:.6g} m\n", p.dx, p.h);
     fmt::print(log, "Fluid       : rho0 = {:.6g} kg/m^3, c0 = {:.6g} m/s, nu = {:.6g} m^2/s\n", setup.physics.rho0,

@@ -5,6 +5,7 @@
 #include "case/CaseSetup.hpp"
 #include "case/CommandLine.hpp"
 #include "core/InputError.hpp"
+#include "core/ThreadWaiting.hpp"
 #include "formats/ParticleFile.hpp"
 #include "formats/StateFile.hpp"
 #include "formats/TimeName.hpp"
@@ -111,6 +112,7 @@ void printBanner()
 
 int main(int argc, char** argv)
 {
+    settleThreadWaiting(argv); // before any OpenMP call: libgomp reads its wait policy once
     Options options;
     CLI::App app{"wcsph: weakly compressible SPH solver of marea. Run it in a case directory "
                  "after genParticles; it writes <time>/ directories and <case>.pvd."};

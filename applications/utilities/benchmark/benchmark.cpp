@@ -9,6 +9,7 @@
 #include "case/CaseSetup.hpp"
 #include "case/CommandLine.hpp"
 #include "case/ParticleDict.hpp"
+#include "core/ThreadWaiting.hpp"
 #include "formulation/InitialConditions.hpp"
 #include "geometry/ParticleGenerator.hpp"
 #include "neighbours/CellList.hpp"
@@ -433,6 +434,7 @@ void printSummary(const std::vector<SizeResult>& results, const std::vector<int>
 
 int main(int argc, char** argv)
 {
+    settleThreadWaiting(argv); // before any OpenMP call: libgomp reads its wait policy once
     Options options;
     CLI::App app{"benchmark: times the 2D dam break of tutorials/damBreak at given fluid particle counts "
                  "(see docs/performance.md)."};
