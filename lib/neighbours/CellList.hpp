@@ -12,8 +12,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -42,6 +44,9 @@ public:
             cellCount_ *= cells_[d];
             anyPeriodic_ = anyPeriodic_ || periodic[d];
         }
+        if (cellCount_ >= static_cast<std::int64_t>(std::numeric_limits<std::uint32_t>::max()))
+            throw std::invalid_argument("the domain holds more than 4e9 cells of the neighbour search: shrink the "
+                                        "domain (system/particleDict) or coarsen dx");
         cellStart_.assign(static_cast<std::size_t>(cellCount_) + 1, 0);
     }
 
@@ -65,23 +70,42 @@ public:
             const std::size_t i = static_cast<std::size_t>(ii);
             const auto c = cellIndex(x[i]);
             if (c)
-                cellOf_[i] = *c;
+                cellOf_[i] = static_cast<std::uint32_t>(*c);
             else
                 firstOutside = std::min(firstOutside, i);
         }
         if (firstOutside < n) return firstOutside;
-        // Count into cellStart_[c], sum to the end of each cell, then place the particles
-        // from the last: decrementing the end of each cell leaves its start there, and keeps
-        // the particles of a cell in index order (the serial sort's order, bit for bit).
+        // Count into cellStart_[c], sum to the end of each cell, then place the particles:
+        // decrementing the end of each cell leaves its start there.
         const std::ptrdiff_t cells = static_cast<std::ptrdiff_t>(cellCount_);
+        const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t c = 0; c <= cells; ++c) cellStart_[static_cast<std::size_t>(c)] = 0;
-        for (std::size_t i = 0; i < n; ++i) ++cellStart_[static_cast<std::size_t>(cellOf_[i])];
-        inclusiveScan();
-        cellStart_[static_cast<std::size_t>(cellCount_)] = static_cast<std::uint32_t>(n);
-        for (std::size_t i = n; i-- > 0;)
-            sorted_[--cellStart_[static_cast<std::size_t>(cellOf_[i])]] = static_cast<std::uint32_t>(i);
-        if (ids) sortCellsBy(*ids);
+        if (ids) {
+            // On all threads: the order in which they place the particles of a cell varies, and
+            // the sort by id after it fixes it.
+#pragma omp parallel for schedule(static)
+            for (std::ptrdiff_t i = 0; i < count; ++i)
+                std::atomic_ref<std::uint32_t>(cellStart_[cellOf_[static_cast<std::size_t>(i)]])
+                    .fetch_add(1, std::memory_order_relaxed);
+            inclusiveScan();
+            cellStart_[static_cast<std::size_t>(cellCount_)] = static_cast<std::uint32_t>(n);
+#pragma omp parallel for schedule(static)
+            for (std::ptrdiff_t i = 0; i < count; ++i) {
+                const std::uint32_t place =
+                    std::atomic_ref<std::uint32_t>(cellStart_[cellOf_[static_cast<std::size_t>(i)]])
+                        .fetch_sub(1, std::memory_order_relaxed) -
+                    1;
+                sorted_[place] = static_cast<std::uint32_t>(i);
+            }
+            sortCellsBy(*ids);
+        } else {
+            // Serial, from the last particle: the particles of a cell stay in index order.
+            for (std::size_t i = 0; i < n; ++i) ++cellStart_[cellOf_[i]];
+            inclusiveScan();
+            cellStart_[static_cast<std::size_t>(cellCount_)] = static_cast<std::uint32_t>(n);
+            for (std::size_t i = n; i-- > 0;) sorted_[--cellStart_[cellOf_[i]]] = static_cast<std::uint32_t>(i);
+        }
         return std::nullopt;
     }
 
@@ -270,7 +294,7 @@ private:
     std::int64_t cellCount_;
     std::vector<std::uint32_t> cellStart_, sorted_;
     std::vector<std::uint32_t> blockTotals_; // of inclusiveScan, one per thread
-    std::vector<std::int64_t> cellOf_;
+    std::vector<std::uint32_t> cellOf_;      // the cell of each particle (cells are counted in 32 bits)
 };
 
 } // namespace marea
