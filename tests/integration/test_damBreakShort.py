@@ -8,6 +8,10 @@ case = prepare("tutorials/damBreak", "damBreakShort")
 run("genParticles", case)
 log = run("wcsph", case, "-set", "controlDict/endTime=0.1")
 check("End" in log and "Time = 0.1" in log, "the log reaches End")
+check("ClockTime by part: start" in log and "pair loops" in log, "the log ends with where the time went")
+if not ("GOMP_SPINCOUNT" in os.environ or "OMP_WAIT_POLICY" in os.environ):
+    # wcsph set the short spin itself, before libgomp loaded (core/ThreadWaiting.hpp)
+    check("waiting GOMP_SPINCOUNT=10000" in log, "the header says how threads wait")
 times = time_directories(case)
 check(times == ["0.05", "0.1"], f"written times 0.05 and 0.1: {times}")
 for t in times:
