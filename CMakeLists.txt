@@ -39,6 +39,13 @@ endif()
 
 add_compile_definitions(MAREA_VERSION="${PROJECT_VERSION}")
 
+# Floating point the same on every machine: no fused multiply-add contracted behind the code's back
+# (the pair loop's AVX2 and AVX-512 variants then give the baseline's result bit for bit), and
+# sqrt without errno, so it is one instruction, also on four lanes. -Wno-psabi: the pair loop's
+# vector values never cross a call between instruction sets (sph/PairLoopTargets.hpp), so GCC's
+# note on their calling convention does not apply.
+add_compile_options(-ffp-contract=off -fno-math-errno -Wno-psabi)
+
 add_subdirectory(lib)
 add_subdirectory(applications)
 

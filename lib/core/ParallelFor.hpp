@@ -54,4 +54,19 @@ double parallelMaxDynamic(IndexRange range, F&& f)
     return largest;
 }
 
+// The largest f(begin, end) over blocks [begin, end) of range (0 when empty), handed out one block
+// at a time: for loops that work a block at a time (the pair loop's instruction-set variants).
+template <class F>
+double parallelMaxOverBlocks(IndexRange range, std::size_t block, F&& f)
+{
+    const std::ptrdiff_t blocks = static_cast<std::ptrdiff_t>((range.size() + block - 1) / block);
+    double largest = 0.0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : largest)
+    for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+        const std::size_t begin = range.begin + static_cast<std::size_t>(b) * block;
+        largest = std::max(largest, f(begin, std::min(begin + block, range.end)));
+    }
+    return largest;
+}
+
 } // namespace marea

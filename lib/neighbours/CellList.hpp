@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -75,51 +74,51 @@ public:
                 firstOutside = std::min(firstOutside, i);
         }
         if (firstOutside < n) return firstOutside;
-        // Count into cellStart_[c], sum to the end of each cell, then place the particles:
-        // decrementing the end of each cell leaves its start there.
+        // Count into cellStart_[c], sum to the end of each cell, then place the particles from the
+        // last: decrementing the end of each cell leaves its start there, and keeps the particles of
+        // a cell in index order (the serial sort's order, bit for bit). Each thread counts and
+        // places the particles of its own range of cells, so no two threads touch one counter; the
+        // ranges hold about equal numbers of particles by the last build's counts.
+        splitCells(n);
         const std::ptrdiff_t cells = static_cast<std::ptrdiff_t>(cellCount_);
-        const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t c = 0; c <= cells; ++c) cellStart_[static_cast<std::size_t>(c)] = 0;
-        if (ids) {
-            // On all threads: the order in which they place the particles of a cell varies, and
-            // the sort by id after it fixes it.
-#pragma omp parallel for schedule(static)
-            for (std::ptrdiff_t i = 0; i < count; ++i)
-                std::atomic_ref<std::uint32_t>(cellStart_[cellOf_[static_cast<std::size_t>(i)]])
-                    .fetch_add(1, std::memory_order_relaxed);
-            inclusiveScan();
-            cellStart_[static_cast<std::size_t>(cellCount_)] = static_cast<std::uint32_t>(n);
-#pragma omp parallel for schedule(static)
-            for (std::ptrdiff_t i = 0; i < count; ++i) {
-                const std::uint32_t place =
-                    std::atomic_ref<std::uint32_t>(cellStart_[cellOf_[static_cast<std::size_t>(i)]])
-                        .fetch_sub(1, std::memory_order_relaxed) -
-                    1;
-                sorted_[place] = static_cast<std::uint32_t>(i);
-            }
-            sortCellsBy(*ids);
-        } else {
-            // Serial, from the last particle: the particles of a cell stay in index order.
-            for (std::size_t i = 0; i < n; ++i) ++cellStart_[cellOf_[i]];
-            inclusiveScan();
-            cellStart_[static_cast<std::size_t>(cellCount_)] = static_cast<std::uint32_t>(n);
-            for (std::size_t i = n; i-- > 0;) sorted_[--cellStart_[cellOf_[i]]] = static_cast<std::uint32_t>(i);
+        const std::ptrdiff_t ranges = static_cast<std::ptrdiff_t>(split_.size() - 1);
+#pragma omp parallel for schedule(static, 1)
+        for (std::ptrdiff_t t = 0; t < ranges; ++t) {
+            const std::uint32_t begin = split_[static_cast<std::size_t>(t)],
+                                end = split_[static_cast<std::size_t>(t) + 1];
+            for (std::size_t i = 0; i < n; ++i)
+                if (const std::uint32_t c = cellOf_[i]; c >= begin && c < end) ++cellStart_[c];
         }
+        inclusiveScan();
+        cellStart_[static_cast<std::size_t>(cellCount_)] = static_cast<std::uint32_t>(n);
+#pragma omp parallel for schedule(static, 1)
+        for (std::ptrdiff_t t = 0; t < ranges; ++t) {
+            const std::uint32_t begin = split_[static_cast<std::size_t>(t)],
+                                end = split_[static_cast<std::size_t>(t) + 1];
+            for (std::size_t i = n; i-- > 0;)
+                if (const std::uint32_t c = cellOf_[i]; c >= begin && c < end)
+                    sorted_[--cellStart_[c]] = static_cast<std::uint32_t>(i);
+        }
+        if (ids) sortCellsBy(*ids);
         return std::nullopt;
     }
 
-    // Calls f(j, shift) for every particle j in the cells adjacent to point (its own
-    // included); x_j + shift is the image of j next to the point (zero without periodicity).
+    // Calls f(begin, end, shift) for the cells adjacent to point (its own included): the particles
+    // sortedIndices()[begin, end) sit in them, and x_j + shift is the image of j next to the point
+    // (zero without periodicity). Each row of cells along x is one range; along a periodic axis
+    // each cell is one, with its own shift. The pair loop reads these ranges as packs of
+    // consecutive neighbours (sph/FluidRates.hpp).
     template <class F>
-    void forEachCandidate(const Vector<Dim>& point, F&& f) const
+    void forEachCandidateRange(const Vector<Dim>& point, F&& f) const
     {
         std::int64_t c[Dim];
         for (int d = 0; d < Dim; ++d)
             c[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((point[d] - lower_[d]) * invCell_[d])),
                                             0, cells_[d] - 1);
         if (anyPeriodic_) {
-            forEachPeriodicCandidate(c, f);
+            forEachPeriodicCell(c, f);
             return;
         }
         const Vector<Dim> noShift = Vector<Dim>::Zero();
@@ -128,7 +127,7 @@ public:
         auto visitRow = [&](std::int64_t rowOffset) {
             const std::uint32_t begin = cellStart_[static_cast<std::size_t>(rowOffset + x0)];
             const std::uint32_t end = cellStart_[static_cast<std::size_t>(rowOffset + x1 + 1)];
-            for (std::uint32_t k = begin; k < end; ++k) f(static_cast<std::size_t>(sorted_[k]), noShift);
+            if (begin < end) f(begin, end, noShift);
         };
         const std::int64_t y0 = std::max<std::int64_t>(c[1] - reach_, 0),
                            y1 = std::min<std::int64_t>(c[1] + reach_, cells_[1] - 1);
@@ -140,6 +139,17 @@ public:
             for (std::int64_t z = z0; z <= z1; ++z)
                 for (std::int64_t y = y0; y <= y1; ++y) visitRow((z * cells_[1] + y) * cells_[0]);
         }
+    }
+
+    // Calls f(j, shift) for every particle j in the cells adjacent to point (its own
+    // included); x_j + shift is the image of j next to the point (zero without periodicity).
+    template <class F>
+    void forEachCandidate(const Vector<Dim>& point, F&& f) const
+    {
+        const std::uint32_t* const sorted = sorted_.data();
+        forEachCandidateRange(point, [&](std::uint32_t begin, std::uint32_t end, const Vector<Dim>& shift) {
+            for (std::uint32_t k = begin; k < end; ++k) f(static_cast<std::size_t>(sorted[k]), shift);
+        });
     }
 
     // Calls f(j, rij, r) for every particle j of the last build within the search radius of
@@ -191,6 +201,22 @@ public:
     }
 
 private:
+    // split_: the first cell of each thread's range and the end, from the particles per cell of the
+    // last build (cellStart_ still holds its starts): about n / threads particles each. The first
+    // build has no counts yet and gives every cell to one thread. The ranges change only the speed.
+    void splitCells(std::size_t n)
+    {
+        const std::size_t threads = n < 4096 ? 1 : static_cast<std::size_t>(omp_get_max_threads());
+        split_.assign(threads + 1, 0);
+        split_[threads] = static_cast<std::uint32_t>(cellCount_);
+        const std::size_t previous = cellStart_[static_cast<std::size_t>(cellCount_)];
+        for (std::size_t t = 1; t < threads; ++t) {
+            const std::uint32_t wanted = static_cast<std::uint32_t>(previous * t / threads);
+            const auto first = std::lower_bound(cellStart_.begin(), cellStart_.end() - 1, wanted);
+            split_[t] = std::max(split_[t - 1], static_cast<std::uint32_t>(first - cellStart_.begin()));
+        }
+    }
+
     // Each cell's particles by key: an insertion sort, since a cell holds a few particles and,
     // after a reordering by cell, they are already in order.
     void sortCellsBy(const std::vector<std::int64_t>& key)
@@ -236,7 +262,7 @@ private:
     }
 
     template <class F>
-    void forEachPeriodicCandidate(const std::int64_t (&c)[Dim], F& f) const
+    void forEachPeriodicCell(const std::int64_t (&c)[Dim], F& f) const
     {
         std::array<int, Dim> offset;
         offset.fill(-reach_);
@@ -259,9 +285,9 @@ private:
                 stride *= cells_[d];
             }
             if (inside) {
-                for (std::uint32_t s = cellStart_[static_cast<std::size_t>(index)];
-                     s < cellStart_[static_cast<std::size_t>(index) + 1]; ++s)
-                    f(static_cast<std::size_t>(sorted_[s]), shift);
+                const std::uint32_t begin = cellStart_[static_cast<std::size_t>(index)];
+                const std::uint32_t end = cellStart_[static_cast<std::size_t>(index) + 1];
+                if (begin < end) f(begin, end, shift);
             }
             int d = 0;
             while (d < Dim && offset[d] == reach_) offset[d++] = -reach_;
@@ -294,6 +320,7 @@ private:
     std::int64_t cellCount_;
     std::vector<std::uint32_t> cellStart_, sorted_;
     std::vector<std::uint32_t> blockTotals_; // of inclusiveScan, one per thread
+    std::vector<std::uint32_t> split_;       // of build: the cells of each thread
     std::vector<std::uint32_t> cellOf_;      // the cell of each particle (cells are counted in 32 bits)
 };
 

@@ -5,35 +5,36 @@
 // once per pair of them with everything inlined; the other terms are switched by the members of
 // PairTerms, which do not change during the loop.
 //
+// Four neighbours at a time: the candidates of a row of cells are consecutive in the cell order,
+// where NeighbourFields holds a copy of what the loop reads, so each step of the loop loads four
+// of them (a Pack, core/Pack.hpp) and masks the lanes that are not neighbours (outside the row,
+// beyond the support, the particle itself). Each lane keeps its own sums, added up in a fixed
+// order at the end: the result depends on the cells' contents, not on the thread count, the array
+// order or the machine's instruction set (sph/PairLoopTargets.hpp compiles the loop for each).
+//
 //   drho_i/dt = rho_i sum_j m_j/rho_j v_ij . grad_i W_ij  (+ density diffusion)     (eq. 21 of the paper)
 //   dv_i/dt   = - sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W_ij + viscous + F   (eq. 24,
 //               with the minus sign the printed equation lacks), grad_i W_ij = W'(r) r_ij / r.
 // Wall particles enter the sums (virtual particles) and/or push with Monaghan's force.
 // With the transport velocity (sph/TransportVelocity.hpp) the loop also gathers the
 // background-pressure acceleration and the momentum term of A = rho v (v~ - v)^T.
+#include "core/Pack.hpp"
 #include "core/ParallelFor.hpp"
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"
+#include "sph/NeighbourFields.hpp"
+#include "sph/PairLoopTargets.hpp"
 #include "sph/PairTerms.hpp"
+#include "sph/RateFields.hpp"
 #include "sph/TransportVelocity.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstring>
 
 namespace marea {
 
 namespace detail {
-
-// P/rho^2 and m/rho of every particle, once instead of once per pair.
-template <int Dim>
-void perParticleFactors(const ParticleSet<Dim>& p, RateFields<Dim>& out)
-{
-    out.pressureTerm.resize(p.size());
-    out.volume.resize(p.size());
-    parallelFor(p.all(), [&](std::size_t j) {
-        out.volume[j] = p.mass[j] / p.density[j];
-        out.pressureTerm[j] = p.pressure[j] / (p.density[j] * p.density[j]);
-    });
-}
 
 // Virtual wall particles: their density follows the continuity equation from the fluid around
 // them (Crespo 2008), so a wall pushes back as the fluid presses on it. Walls do not move.
@@ -49,18 +50,302 @@ void wallRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kern
             out.densityRate[i] = 0.0;
             if (!wallContinuity) return;
             const Vector<Dim>* const v = p.velocity.data();
-            const double* const volume = out.volume.data();
+            const double* const mass = p.mass.data();
+            const double* const rho = p.density.data();
             const ParticleRanges ranges = p.ranges();
             const Vector<Dim> xi = p.position[i];
             const Vector<Dim> vi = v[i];
             double divergence = 0.0;
             cells.forEachNeighbour(xi, [&](std::size_t j, const Vector<Dim>& rij, double r) {
                 if (!ranges.isFluid(j) || r == 0.0) return;
-                divergence += volume[j] * (vi - v[j]).dot((kernel.derivative(r) / r) * rij);
+                divergence += mass[j] / rho[j] * (vi - v[j]).dot((kernel.derivative(r) / r) * rij);
             });
             out.densityRate[i] = p.density[i] * divergence;
         });
 }
+
+template <int Dim>
+using PackVector = std::array<Pack, Dim>;
+
+// a at four places.
+[[gnu::always_inline]] inline Pack gather(const double* a, const std::uint32_t* places)
+{
+    return Pack{a[places[0]], a[places[1]], a[places[2]], a[places[3]]};
+}
+
+template <int Dim>
+[[gnu::always_inline]] inline Pack dot(const PackVector<Dim>& a, const PackVector<Dim>& b)
+{
+    Pack s = a[0] * b[0];
+    for (int d = 1; d < Dim; ++d) s += a[d] * b[d];
+    return s;
+}
+
+// The rates of a block of fluid particles: what one thread does at a time. The instruction-set
+// variants of sph/PairLoopTargets.hpp each inline this whole body.
+template <int Dim, class Kernel, class Viscosity>
+class FluidPairLoop {
+public:
+    FluidPairLoop(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel,
+                  const Viscosity& viscosity, const PairTerms<Dim>& terms, RateFields<Dim>& out)
+        : p_(p), cells_(cells), kernel_(kernel), viscosity_(viscosity), terms_(terms), out_(out), nb_(out.neighbours)
+    {
+    }
+
+    // Fluid particles [begin, end); returns their largest |a|.
+    double ratesOf(std::size_t begin, std::size_t end) const
+    {
+        double largest = 0.0;
+        for (std::size_t i = begin; i < end; ++i) largest = std::max(largest, rateOf(i));
+        return largest;
+    }
+
+private:
+    double rateOf(std::size_t i) const
+    {
+        const PairTerms<Dim>& terms = terms_;
+        const NeighbourFields<Dim>& nb = nb_;
+        const ParticleSet<Dim>& p = p_;
+        const bool conduction = !nb.conductionTemperature.empty();
+        const bool xsphOn = terms.xsphEpsilon > 0.0;
+        const bool diffusionOn = terms.diffusion.on;
+        const bool transport = terms.transportVelocity();
+        const bool mirrored = terms.mirroredWallVelocity;
+        const bool repulsive = terms.repulsiveWalls;
+        const bool wallsInSums = terms.wallsInSums;
+        const double eta2 = terms.eta2;
+        const double radius2 = cells_.radius() * cells_.radius();
+        const long fluidEnd = static_cast<long>(p.fluidCount);
+        const long self = static_cast<long>(i);
+
+        // Raw pointers, local to each call: the compiler keeps them in registers.
+        using Fields = NeighbourFields<Dim>;
+        constexpr std::size_t recordLength = Fields::recordLength;
+        const std::uint32_t* const index = nb.index.data();
+        const double* const records = nb.record.data();
+        const double* x[Dim];
+        const double* vViscous[Dim];
+        const double* normal[Dim];
+        const double* correction[Dim];
+        for (int d = 0; d < Dim; ++d) {
+            x[d] = nb.x[d].data();
+            vViscous[d] = nb.viscousVelocity[d].data();
+            normal[d] = nb.normal[d].data();
+            correction[d] = nb.transportCorrection[d].data();
+        }
+        const double* const T = nb.conductionTemperature.data();
+        const double* const conducts = nb.conducts.data();
+
+        // Particle i.
+        const Vector<Dim> xi = p.position[i];
+        const Vector<Dim> vi = p.velocity[i];
+        const double mi = p.mass[i];
+        const double rhoi = p.density[i];
+        const double pTermi = p.pressure[i] / (rhoi * rhoi);
+        // A wall never pulls: in a fluid-wall pair a fluid pressure below zero absolute (0, or -p_b
+        // with the transport velocity) is taken as that, so a splash that lost density does not
+        // stick to the wall.
+        const double pTermiWall = std::max(pTermi, terms.wallPressureFloor / (rhoi * rhoi));
+        const double Ti = conduction ? p.temperature[i] : 0.0;
+        const double Vi = mi / rhoi;
+        const double Vi2 = Vi * Vi;
+        const Vector<Dim> correctioni = transport ? p.transportCorrection[i] : Vector<Dim>::Zero();
+
+        // The sums of particle i, one per term and lane.
+        const Pack zero = splat<Pack>(0.0);
+        PackVector<Dim> acc{}, xsph{}, background{}, stress{};
+        Pack divergence = zero, diffusion = zero, heating = zero;
+        const LanePack lane = {0, 1, 2, 3};
+
+        // Phase 1: the places (in the cell order) of i's neighbours, gathered into a buffer; phase 2
+        // evaluates them four at a time.
+        constexpr std::uint32_t capacity = 256;
+        std::uint32_t places[capacity + packWidth];
+        double shifts[Dim][capacity + packWidth]; // with periodic axes only
+        std::uint32_t count = 0;
+        const bool periodic = cells_.periodic();
+        const std::uint32_t paddingPlace = static_cast<std::uint32_t>(nb.index.size() - packWidth);
+
+        auto evaluateBuffer = [&]() {
+            for (int l = 0; l < packWidth; ++l) places[count + static_cast<std::uint32_t>(l)] = paddingPlace;
+            for (std::uint32_t b = 0; b < count; b += packWidth) {
+                const std::uint32_t* const kk = places + b;
+                const PackMask near = lane + static_cast<long>(b) < static_cast<long>(count);
+                const LanePack j = {index[kk[0]], index[kk[1]], index[kk[2]], index[kk[3]]};
+                // The four neighbours' records, turned into one pack per field.
+                Pack field[Fields::recordLength];
+                for (int q = 0; q < Fields::recordPacks; ++q) {
+                    Pack a = loadPack(records + kk[0] * recordLength + q * packWidth);
+                    Pack b1 = loadPack(records + kk[1] * recordLength + q * packWidth);
+                    Pack c = loadPack(records + kk[2] * recordLength + q * packWidth);
+                    Pack e = loadPack(records + kk[3] * recordLength + q * packWidth);
+                    transpose(a, b1, c, e);
+                    field[q * packWidth] = a;
+                    field[q * packWidth + 1] = b1;
+                    field[q * packWidth + 2] = c;
+                    field[q * packWidth + 3] = e;
+                }
+                PackVector<Dim> rij;
+                Pack r2 = zero;
+                for (int d = 0; d < Dim; ++d) {
+                    const Pack xj = field[Fields::positionAt + d];
+                    rij[d] = periodic ? xi[d] - (xj + loadPack(shifts[d] + b)) : xi[d] - xj;
+                    r2 += rij[d] * rij[d];
+                }
+                const PackMask fluid = j < fluidEnd;
+                const Pack r = squareRoot(r2);
+
+                if (repulsive) {
+                    // Monaghan's repulsive wall force, from every wall particle within the support.
+                    const PackMask wall = near & ~fluid;
+                    if (anyLane(wall)) {
+                        PackVector<Dim> nj;
+                        for (int d = 0; d < Dim; ++d) nj[d] = gather(normal[d], kk);
+                        const Pack y = dot<Dim>(rij, nj);
+                        Pack xt2 = zero;
+                        for (int d = 0; d < Dim; ++d) {
+                            const Pack t = rij[d] - y * nj[d];
+                            xt2 += t * t;
+                        }
+                        const Pack mj = field[Fields::massAt];
+                        const Pack push = mj / (mi + mj) * terms.repulsive.magnitude(y, squareRoot(xt2));
+                        for (int d = 0; d < Dim; ++d) acc[d] += select(wall, push * nj[d], zero);
+                    }
+                }
+
+                const PackMask pair = wallsInSums ? near : near & fluid;
+                if (!anyLane(pair)) continue;
+                Pack w, dWdr;
+                kernel_.evaluate(r, w, dWdr);
+                // grad W is zero outside the pairs, so every term below that is proportional to it
+                // vanishes there without a mask of its own (the lanes hold finite values).
+                const Pack factor = select(pair & (r > 0.0), dWdr / r, zero);
+                PackVector<Dim> gradW, vij, vijViscous;
+                for (int d = 0; d < Dim; ++d) {
+                    gradW[d] = factor * rij[d];
+                    vij[d] = vi[d] - field[Fields::velocityAt + d];
+                    // The viscous velocity of a wall particle may differ from the one continuity
+                    // sees (the no-slip mirror of the generalised wall).
+                    vijViscous[d] = mirrored ? vi[d] - gather(vViscous[d], kk) : vij[d];
+                }
+                const Pack mj = field[Fields::massAt];
+                const Pack rhoj = field[Fields::densityAt];
+                const Pack Vj = field[Fields::volumeAt];
+                const Pack rDotGrad = dot<Dim>(rij, gradW); // r W'(r) < 0
+                const Pack rhoiPack = splat<Pack>(rhoi);
+
+                // continuity
+                divergence += Vj * dot<Dim>(vij, gradW);
+                // pressure, with the viscosity that acts along grad W (artificial)
+                const Pack pressure = select(fluid, splat<Pack>(pTermi), splat<Pack>(pTermiWall)) +
+                                      field[Fields::pressureTermAt] +
+                                      viscosity_.pi(rhoiPack, rhoj, dot<Dim>(vijViscous, rij), r2);
+                for (int d = 0; d < Dim; ++d) acc[d] -= (mj * pressure) * gradW[d];
+                // the viscosity that acts along v_ij (Morris; proportional to r . grad W)
+                if constexpr (Viscosity::laminar) {
+                    const Pack laminar = viscosity_.laminarFactor(mj, rhoiPack, rhoj, rDotGrad, r2);
+                    for (int d = 0; d < Dim; ++d) acc[d] += laminar * vijViscous[d];
+                }
+                const PackMask fluidPair = pair & fluid;
+                // XSPH
+                if (xsphOn) {
+                    const Pack weight = select(fluidPair, Vj * w, zero);
+                    for (int d = 0; d < Dim; ++d) xsph[d] -= weight * vij[d];
+                }
+                // density diffusion
+                if (diffusionOn) {
+                    Pack gDotRij = zero;
+                    for (int d = 0; d < Dim; ++d) gDotRij += terms.diffusion.gravity[d] * rij[d];
+                    diffusion +=
+                        select(fluid, terms.diffusion.pairSum(rhoiPack, rhoj, gDotRij, rDotGrad, r2, eta2, Vj), zero);
+                }
+                // heat conduction; a conducting wall shows the temperature of its wall model
+                if (conduction) {
+                    const PackMask conducting = gather(conducts, kk) > 0.5;
+                    heating +=
+                        select(conducting, mj / (rhoi * rhoj) * (Ti - gather(T, kk)) * rDotGrad / (r2 + eta2), zero);
+                }
+                // transport velocity (sph/TransportVelocity.hpp)
+                if (transport) {
+                    const Pack volumes2 = Vi2 + Vj * Vj;
+                    Pack correctioniDotGrad = zero, correctionjDotGrad = zero;
+                    for (int d = 0; d < Dim; ++d) {
+                        background[d] += volumes2 * gradW[d];
+                        correctioniDotGrad += correctioni[d] * gradW[d];
+                        correctionjDotGrad += gather(correction[d], kk) * gradW[d];
+                    }
+                    for (int d = 0; d < Dim; ++d) {
+                        const Pack rhoVj = rhoj * field[Fields::velocityAt + d];
+                        stress[d] += select(fluid,
+                                            (0.5 * volumes2) *
+                                                (correctioniDotGrad * (rhoi * vi[d]) + correctionjDotGrad * rhoVj),
+                                            zero);
+                    }
+                }
+            }
+            count = 0;
+        };
+
+        // Usually one pass; where more candidates crowd around i than the buffer holds, each pass
+        // takes the next packsPerPass packs of candidates (in the same order, so the same sums).
+        // One call of evaluateBuffer: the compiler inlines the pair terms once.
+        constexpr std::uint32_t packsPerPass = capacity / packWidth;
+        std::uint32_t firstPack = 0, packs = 0;
+        do {
+            packs = 0;
+            cells_.forEachCandidateRange(xi, [&](std::uint32_t first, std::uint32_t last, const Vector<Dim>& shift) {
+                for (std::uint32_t k = first; k < last; k += packWidth, ++packs) {
+                    if (packs - firstPack >= packsPerPass) continue; // another pass's (unsigned: also before)
+                    const LanePack j = loadLanes(index + k);
+                    Pack r2 = zero;
+                    for (int d = 0; d < Dim; ++d) {
+                        const Pack rd = xi[d] - (loadPack(x[d] + k) + shift[d]);
+                        r2 += rd * rd;
+                    }
+                    const PackMask near =
+                        (lane + static_cast<long>(k) < static_cast<long>(last)) & (j != self) & (r2 < radius2);
+                    // Each lane's place is written and kept if the lane is a neighbour (-1 in the mask).
+                    long keep[packWidth];
+                    std::memcpy(keep, &near, sizeof keep);
+                    for (int l = 0; l < packWidth; ++l) {
+                        places[count] = k + static_cast<std::uint32_t>(l);
+                        if (periodic)
+                            for (int d = 0; d < Dim; ++d) shifts[d][count] = shift[d];
+                        count -= static_cast<std::uint32_t>(keep[l]);
+                    }
+                }
+            });
+            evaluateBuffer();
+            firstPack += packsPerPass;
+        } while (packs > firstPack);
+
+        Vector<Dim> a;
+        for (int d = 0; d < Dim; ++d) a[d] = laneSum(acc[d]);
+        if (transport) {
+            TransportSums<Dim> tvf;
+            for (int d = 0; d < Dim; ++d) {
+                tvf.background[d] = laneSum(background[d]);
+                tvf.stress[d] = laneSum(stress[d]);
+            }
+            a += tvf.stressAcceleration(mi);
+            out_.backgroundAcceleration[i] = tvf.backgroundAcceleration(terms.backgroundPressure, mi);
+        }
+        a += terms.gravity;
+        out_.acceleration[i] = a;
+        out_.densityRate[i] = rhoi * laneSum(divergence) + terms.diffusion.scale * laneSum(diffusion);
+        out_.temperatureRate[i] = terms.conductionScale * laneSum(heating);
+        for (int d = 0; d < Dim; ++d) out_.xsph[i][d] = terms.xsphEpsilon * laneSum(xsph[d]);
+        return a.norm();
+    }
+
+    const ParticleSet<Dim>& p_;
+    const CellList<Dim>& cells_;
+    const Kernel& kernel_;
+    const Viscosity& viscosity_;
+    const PairTerms<Dim>& terms_;
+    RateFields<Dim>& out_;
+    const NeighbourFields<Dim>& nb_;
+};
 
 } // namespace detail
 
@@ -70,113 +355,13 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
                   RateFields<Dim>& out)
 {
     const bool conduction = terms.conduction && !p.temperature.empty();
-    const bool xsphOn = terms.xsphEpsilon > 0.0;
-    const bool diffusionOn = terms.diffusion.on;
-    const bool transport = terms.transportVelocity();
-    const double eta2 = terms.eta2;
+    out.neighbours.fill(p, cells, terms, walls, conduction);
+    if (terms.transportVelocity()) out.backgroundAcceleration.assign(p.size(), Vector<Dim>::Zero());
 
-    detail::perParticleFactors(p, out);
-    if (transport) out.backgroundAcceleration.assign(p.size(), Vector<Dim>::Zero());
-
-    // flatten: the neighbour visit and the pair body are inlined into the per-particle body
-    // (GCC's inliner otherwise leaves the body a call per pair: 20% slower, measured).
-    out.maxAcceleration = parallelMaxDynamic(
-        p.fluid(), [&](std::size_t i) __attribute__((flatten)) {
-            // Raw pointers, local to each call: the compiler keeps them in registers (members of a
-            // shared object would be reloaded per pair).
-            const Vector<Dim>* const v = p.velocity.data();
-            const Vector<Dim>* const normal = p.normal.data();
-            const double* const mass = p.mass.data();
-            const double* const rho = p.density.data();
-            const double* const pTerm = out.pressureTerm.data();
-            const double* const volume = out.volume.data();
-            const double* const T = conduction ? p.temperature.data() : nullptr;
-            const Vector<Dim>* const correction = transport ? p.transportCorrection.data() : nullptr;
-            const Vector<Dim>* const wallVelocity = walls.viscousVelocity.data();
-            const std::uint8_t* const wallConducts = walls.conducts.data();
-            const double* const wallT = walls.conductionTemperature.data();
-            const ParticleRanges ranges = p.ranges();
-            const Vector<Dim> xi = p.position[i];
-            const Vector<Dim> vi = v[i];
-            const double rhoi = rho[i];
-            const double pTermi = pTerm[i];
-            // A wall never pulls: in a fluid-wall pair a fluid pressure below zero absolute (0,
-            // or -p_b with the transport velocity) is taken as that, so a splash that lost
-            // density does not stick to the wall.
-            const double pTermiWall = std::max(pTermi, terms.wallPressureFloor / (rhoi * rhoi));
-            const double Ti = conduction ? T[i] : 0.0;
-            const double Vi2 = volume[i] * volume[i];
-            const Vector<Dim> rhoVi = transport ? Vector<Dim>(rhoi * vi) : Vector<Dim>::Zero();
-            const Vector<Dim> correctioni = transport ? correction[i] : Vector<Dim>::Zero();
-
-            // The sums of particle i, one per term.
-            Vector<Dim> acc = Vector<Dim>::Zero();
-            Vector<Dim> xsph = Vector<Dim>::Zero();
-            TransportSums<Dim> tvf;
-            double divergence = 0.0, diffusion = 0.0, heating = 0.0;
-
-            cells.forEachNeighbour(xi, [&](std::size_t j, const Vector<Dim>& rij, double r) {
-                if (j == i) return;
-                const bool fluidNeighbour = ranges.isFluid(j);
-                if (fluidNeighbour || terms.wallsInSums) {
-                    const double r2 = rij.squaredNorm();
-                    double w = 0.0, dWdr = 0.0;
-                    kernel.evaluate(r, w, dWdr);
-                    const Vector<Dim> gradW = (r > 0.0 ? dWdr / r : 0.0) * rij;
-                    const Vector<Dim> vij = vi - v[j];
-                    const double mj = mass[j];
-                    const double rDotGrad = rij.dot(gradW); // r W'(r) < 0
-                    // The viscous velocity of a wall particle may differ from the one continuity
-                    // sees (the no-slip mirror of the generalised wall).
-                    const Vector<Dim> vijViscous = fluidNeighbour ? vij : Vector<Dim>(vi - wallVelocity[j]);
-
-                    // continuity
-                    divergence += volume[j] * vij.dot(gradW);
-                    // pressure, with the viscosity that acts along grad W (artificial)
-                    const double pressure = (fluidNeighbour ? pTermi : pTermiWall) + pTerm[j] +
-                                            viscosity.pi(rhoi, rho[j], vijViscous.dot(rij), r2);
-                    acc -= (mj * pressure) * gradW;
-                    // the viscosity that acts along v_ij (Morris)
-                    if constexpr (Viscosity::laminar)
-                        acc += viscosity.laminarFactor(mj, rhoi, rho[j], rDotGrad, r2) * vijViscous;
-                    // XSPH
-                    if (xsphOn && fluidNeighbour) xsph -= (volume[j] * w) * vij;
-                    // density diffusion
-                    if (diffusionOn && fluidNeighbour)
-                        diffusion += terms.diffusion.pairSum(rhoi, rho[j], rij, rDotGrad, r2, eta2, volume[j]);
-                    // heat conduction; a conducting wall shows the temperature of its wall model
-                    if (conduction && (fluidNeighbour || wallConducts[j])) {
-                        const double Tj = fluidNeighbour ? T[j] : wallT[j];
-                        heating += mj / (rhoi * rho[j]) * (Ti - Tj) * rDotGrad / (r2 + eta2);
-                    }
-                    // transport velocity
-                    if (transport) {
-                        const double volumes2 = Vi2 + volume[j] * volume[j];
-                        tvf.addBackground(volumes2, gradW);
-                        if (fluidNeighbour)
-                            tvf.addStress(volumes2, rhoVi, correctioni, rho[j] * v[j], correction[j], gradW);
-                    }
-                }
-                // Monaghan's repulsive wall force
-                if (!fluidNeighbour && terms.repulsiveWalls) {
-                    const Vector<Dim>& nj = normal[j];
-                    const double y = rij.dot(nj);
-                    const double xt = (rij - y * nj).norm();
-                    acc += (mass[j] / (mass[i] + mass[j]) * terms.repulsive.magnitude(y, xt)) * nj;
-                }
-            });
-
-            if (transport) {
-                acc += tvf.stressAcceleration(mass[i]);
-                out.backgroundAcceleration[i] = tvf.backgroundAcceleration(terms.backgroundPressure, mass[i]);
-            }
-            acc += terms.gravity;
-            out.acceleration[i] = acc;
-            out.densityRate[i] = rhoi * divergence + terms.diffusion.scale * diffusion;
-            out.temperatureRate[i] = terms.conductionScale * heating;
-            out.xsph[i] = terms.xsphEpsilon * xsph;
-            return acc.norm();
-        });
+    const detail::FluidPairLoop<Dim, Kernel, Viscosity> loop(p, cells, kernel, viscosity, terms, out);
+    const InstructionSet isa = pairLoopInstructionSet();
+    out.maxAcceleration = parallelMaxOverBlocks(
+        p.fluid(), 128, [&](std::size_t begin, std::size_t end) { return ratesOfBlock(isa, loop, begin, end); });
 
     detail::wallRates(p, cells, kernel, terms.wallsInSums && terms.wallContinuity, out);
 }

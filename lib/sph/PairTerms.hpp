@@ -19,6 +19,9 @@ struct PairTerms {
     bool wallsInSums = true;
     bool wallContinuity = true;
     bool repulsiveWalls = false;
+    // Does viscosity see the walls' own velocity, or a mirror of the fluid's (the generalised wall's
+    // no slip, WallFields::viscousVelocity)?
+    bool mirroredWallVelocity = false;
     RepulsiveWallForce repulsive{0.0, 1.0, 1.0};
     // The lowest pressure a fluid particle shows a wall: 0 (a wall never pulls), -p_b with the
     // transport velocity, whose pressures are measured from the background p_b.
@@ -47,28 +50,6 @@ struct WallFields {
     std::vector<Vector<Dim>> viscousVelocity;  // its own, or the no-slip mirror of the generalised wall
     std::vector<std::uint8_t> conducts;        // 1: fixed temperature, 0: adiabatic
     std::vector<double> conductionTemperature; // what conduction sees: its own, or the mirror about the wall
-};
-
-template <int Dim>
-struct RateFields {
-    std::vector<Vector<Dim>> acceleration; // dv/dt, zero for walls
-    std::vector<double> densityRate;       // drho/dt
-    std::vector<Vector<Dim>> xsph;         // XSPH velocity correction (eq. 32 of the paper), fluid only
-    std::vector<double> temperatureRate;   // dT/dt with conduction
-    // With the transport velocity: -(p_b/m_i) sum_j (V_i^2 + V_j^2) grad_i W_ij (Adami et al.
-    // 2013, eq. 13), fluid only; empty without it.
-    std::vector<Vector<Dim>> backgroundAcceleration;
-    double maxAcceleration = 0.0;     // over fluid particles, for the force criterion
-    std::vector<double> pressureTerm; // scratch of the pair loop: P/rho^2 per particle
-    std::vector<double> volume;       // and m/rho
-
-    void resize(std::size_t n)
-    {
-        acceleration.assign(n, Vector<Dim>::Zero());
-        densityRate.assign(n, 0.0);
-        xsph.assign(n, Vector<Dim>::Zero());
-        temperatureRate.assign(n, 0.0);
-    }
 };
 
 } // namespace marea

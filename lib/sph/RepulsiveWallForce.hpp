@@ -4,6 +4,8 @@
 // particle. Gamma has the shape of the cubic spline's gradient; chi is a hat of width dp
 // along the wall, so the hats of neighbouring wall particles sum to one and a particle
 // sliding along the wall feels a smooth force.
+#include "core/Pack.hpp"
+
 namespace marea {
 
 struct RepulsiveWallForce {
@@ -11,21 +13,16 @@ struct RepulsiveWallForce {
     double h;
     double spacing; // dp, the wall-particle spacing
 
-    // Acceleration magnitude on a fluid particle at normal distance y, tangential xt.
-    double magnitude(double y, double xt) const
+    // Acceleration magnitude on a fluid particle at normal distance y, tangential xt; T is double
+    // or Pack (core/Pack.hpp).
+    template <class T>
+    T magnitude(T y, T xt) const
     {
-        if (y <= 0.0 || xt >= spacing) return 0.0;
-        const double q = y / h;
-        double shape;
-        if (q < 2.0 / 3.0)
-            shape = 2.0 / 3.0;
-        else if (q < 1.0)
-            shape = 2.0 * q - 1.5 * q * q;
-        else if (q < 2.0)
-            shape = 0.5 * (2.0 - q) * (2.0 - q);
-        else
-            return 0.0;
-        return strength / y * shape * (1.0 - xt / spacing);
+        const T q = y / h;
+        const T shape = select(q < 2.0 / 3.0, splat<T>(2.0 / 3.0),
+                               select(q < 1.0, 2.0 * q - 1.5 * q * q, 0.5 * (2.0 - q) * (2.0 - q)));
+        const Mask<T> acts = (y > 0.0) & (xt < spacing) & (q < 2.0);
+        return select(acts, strength / y * shape * (1.0 - xt / spacing), splat<T>(0.0));
     }
 };
 

@@ -21,19 +21,15 @@
 
 namespace marea {
 
+// The pair loop (sph/FluidRates.hpp) gathers, per fluid particle i,
+//   background = sum_j (V_i^2 + V_j^2) grad_i W_ij                      (fluid and wall j)
+//   stress     = sum_j (V_i^2 + V_j^2)/2 ((v~ - v)_i . grad W rho_i v_i + (v~ - v)_j . grad W rho_j v_j)
+//                                                                        (fluid j)
+// and turns them into accelerations here.
 template <int Dim>
 struct TransportSums {
-    Vector<Dim> background = Vector<Dim>::Zero(); // sum_j (V_i^2 + V_j^2) grad_i W_ij
-    Vector<Dim> stress = Vector<Dim>::Zero();     // sum_j (V_i^2 + V_j^2) (A_i + A_j)/2 . grad_i W_ij
-
-    void addBackground(double volumes2, const Vector<Dim>& gradW) { background += volumes2 * gradW; }
-
-    // rhoV = rho v and correction = v~ - v of each particle of the pair.
-    void addStress(double volumes2, const Vector<Dim>& rhoVi, const Vector<Dim>& correctioni, const Vector<Dim>& rhoVj,
-                   const Vector<Dim>& correctionj, const Vector<Dim>& gradW)
-    {
-        stress += (0.5 * volumes2) * (correctioni.dot(gradW) * rhoVi + correctionj.dot(gradW) * rhoVj);
-    }
+    Vector<Dim> background = Vector<Dim>::Zero();
+    Vector<Dim> stress = Vector<Dim>::Zero();
 
     Vector<Dim> backgroundAcceleration(double backgroundPressure, double mi) const
     {

@@ -3,6 +3,7 @@
 #include "core/ParallelFor.hpp"
 #include "particles/ParticleSet.hpp"
 #include "sph/PairTerms.hpp"
+#include "sph/RateFields.hpp"
 
 #include <algorithm>
 #include <vector>

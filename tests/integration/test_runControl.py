@@ -47,11 +47,13 @@ control = f"{case}/system/controlDict"
 with open(control) as f:
     text = f.read()
 with open(control, "w") as f:
-    f.write(text.replace("endTime:        6.2", "endTime:        0.3"))
+    # Far enough ahead that the solver is still short of it when it sees the change (it looks once
+    # a second of clock time), however fast the machine.
+    f.write(text.replace("endTime:        6.2", "endTime:        2"))
 output, _ = process.communicate(timeout=300)
 check(process.returncode == 0, "runTimeModifiable: the run ends normally")
 check("system/controlDict changed" in output, "runTimeModifiable: the log says the dictionary was read again")
-check(time_directories(case)[-1] == "0.3", f"runTimeModifiable: it ends at the new endTime ({time_directories(case)[-1]})")
+check(time_directories(case)[-1] == "2", f"runTimeModifiable: it ends at the new endTime ({time_directories(case)[-1]})")
 
 # SIGKILL at any moment leaves only complete time directories; latestTime restarts.
 case = prepare("tutorials/damBreak", "runControlKill")

@@ -1,5 +1,7 @@
 #pragma once
 // Cubic B-spline (Monaghan & Lattanzio 1985), the seed's kernel; support 2h.
+#include "core/Pack.hpp"
+
 #include <numbers>
 
 namespace marea {
@@ -19,43 +21,31 @@ public:
     double h() const { return h_; }
     double radius() const { return supportInH * h_; }
 
+    // The two pieces in one: W = sigma/4 ((2 - q)^3_+ - 4 (1 - q)^3_+), x_+ = max(x, 0), which is
+    // 1 - 1.5 q^2 + 0.75 q^3 below q = 1 and (2 - q)^3 / 4 above: no branch, so the pair loop
+    // evaluates four neighbours at once. T is double or Pack (core/Pack.hpp).
+    template <class T>
+    void evaluate(T r, T& w, T& dwdr) const
+    {
+        const T q = r * invH_;
+        const T a = positivePart(2.0 - q), b = positivePart(1.0 - q);
+        w = (0.25 * sigma_) * (a * a * a - 4.0 * (b * b * b));
+        dwdr = (-0.75 * sigma_ * invH_) * (a * a - 4.0 * (b * b));
+    }
+
     double value(double r) const
     {
-        const double q = r * invH_;
-        if (q < 1.0) return sigma_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-        if (q < 2.0) {
-            const double s = 2.0 - q;
-            return sigma_ * 0.25 * s * s * s;
-        }
-        return 0.0;
+        double w, dwdr;
+        evaluate(r, w, dwdr);
+        return w;
     }
 
     // dW/dr; the gradient is derivative(r) * (x_i - x_j) / r.
-    // Value and derivative together, for the pair loop that needs both.
-    void evaluate(double r, double& w, double& dwdr) const
-    {
-        const double q = r * invH_;
-        if (q < 1.0) {
-            w = sigma_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-            dwdr = sigma_ * invH_ * (-3.0 * q + 2.25 * q * q);
-        } else if (q < 2.0) {
-            const double s = 2.0 - q;
-            w = sigma_ * 0.25 * s * s * s;
-            dwdr = -sigma_ * invH_ * 0.75 * s * s;
-        } else {
-            w = dwdr = 0.0;
-        }
-    }
-
     double derivative(double r) const
     {
-        const double q = r * invH_;
-        if (q < 1.0) return sigma_ * invH_ * (-3.0 * q + 2.25 * q * q);
-        if (q < 2.0) {
-            const double s = 2.0 - q;
-            return -sigma_ * invH_ * 0.75 * s * s;
-        }
-        return 0.0;
+        double w, dwdr;
+        evaluate(r, w, dwdr);
+        return dwdr;
     }
 
 private:

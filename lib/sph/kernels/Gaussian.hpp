@@ -2,6 +2,8 @@
 // Gaussian kernel truncated at 3h (Monaghan 1992), shifted down by its value at the cut-off
 // so it reaches zero continuously (a jump there would bias gradients by about 1e-3), and
 // renormalised so the truncated kernel still integrates to one.
+#include "core/Pack.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -25,10 +27,16 @@ public:
     }
 
     // Value and derivative together, for the pair loop that needs both.
-    void evaluate(double r, double& w, double& dwdr) const
+    // T is double or Pack (core/Pack.hpp); exp lane by lane.
+    template <class T>
+    void evaluate(T r, T& w, T& dwdr) const
     {
-        w = value(r);
-        dwdr = derivative(r);
+        const T q = r * invH_;
+        const Mask<T> inside = q < supportInH;
+        const T e = eachLane(-q * q, [](double x) { return std::exp(x); });
+        const T zero = splat<T>(0.0);
+        w = select(inside, sigma_ * (e - tail()), zero);
+        dwdr = select(inside, -2.0 * q * sigma_ * invH_ * e, zero);
     }
 
     double derivative(double r) const

@@ -1,5 +1,7 @@
 #pragma once
 // Quintic spline (Morris, Fox & Zhu 1997); support 3h.
+#include "core/Pack.hpp"
+
 #include <numbers>
 
 namespace marea {
@@ -19,36 +21,42 @@ public:
     double h() const { return h_; }
     double radius() const { return supportInH * h_; }
 
-    double value(double r) const
+    // W = sigma ((3 - q)^5_+ - 6 (2 - q)^5_+ + 15 (1 - q)^5_+), x_+ = max(x, 0): the three pieces
+    // without a branch. T is double or Pack (core/Pack.hpp).
+    template <class T>
+    void evaluate(T r, T& w, T& dwdr) const
     {
-        const double q = r * invH_;
-        if (q >= 3.0) return 0.0;
-        double w = pow5(3.0 - q);
-        if (q < 2.0) w -= 6.0 * pow5(2.0 - q);
-        if (q < 1.0) w += 15.0 * pow5(1.0 - q);
-        return sigma_ * w;
+        const T q = r * invH_;
+        const T a = positivePart(3.0 - q), b = positivePart(2.0 - q), c = positivePart(1.0 - q);
+        w = sigma_ * (pow5(a) - 6.0 * pow5(b) + 15.0 * pow5(c));
+        dwdr = (sigma_ * invH_) * (-5.0 * pow4(a) + 30.0 * pow4(b) - 75.0 * pow4(c));
     }
 
-    // Value and derivative together, for the pair loop that needs both.
-    void evaluate(double r, double& w, double& dwdr) const
+    double value(double r) const
     {
-        w = value(r);
-        dwdr = derivative(r);
+        double w, dwdr;
+        evaluate(r, w, dwdr);
+        return w;
     }
 
     double derivative(double r) const
     {
-        const double q = r * invH_;
-        if (q >= 3.0) return 0.0;
-        double d = -5.0 * pow4(3.0 - q);
-        if (q < 2.0) d += 30.0 * pow4(2.0 - q);
-        if (q < 1.0) d -= 75.0 * pow4(1.0 - q);
-        return sigma_ * invH_ * d;
+        double w, dwdr;
+        evaluate(r, w, dwdr);
+        return dwdr;
     }
 
 private:
-    static double pow4(double s) { return (s * s) * (s * s); }
-    static double pow5(double s) { return pow4(s) * s; }
+    template <class T>
+    static T pow4(T s)
+    {
+        return (s * s) * (s * s);
+    }
+    template <class T>
+    static T pow5(T s)
+    {
+        return pow4(s) * s;
+    }
     double h_, invH_, sigma_;
 };
 

@@ -1,5 +1,7 @@
 #pragma once
 // Wendland C2 (Wendland 1995; Dehnen & Aly 2012), DualSPHysics' default; support 2h.
+#include "core/Pack.hpp"
+
 #include <numbers>
 
 namespace marea {
@@ -19,28 +21,29 @@ public:
     double h() const { return h_; }
     double radius() const { return supportInH * h_; }
 
-    double value(double r) const
+    // W = sigma s^4 (2 q + 1), s = (1 - q/2)_+; T is double or Pack (core/Pack.hpp).
+    template <class T>
+    void evaluate(T r, T& w, T& dwdr) const
     {
-        const double q = r * invH_;
-        if (q >= 2.0) return 0.0;
-        const double s = 1.0 - 0.5 * q;
-        const double s2 = s * s;
-        return sigma_ * s2 * s2 * (2.0 * q + 1.0);
+        const T q = r * invH_;
+        const T s = positivePart(1.0 - 0.5 * q);
+        const T s3 = s * s * s;
+        w = sigma_ * (s3 * s) * (2.0 * q + 1.0);
+        dwdr = (-5.0 * sigma_ * invH_) * q * s3;
     }
 
-    // Value and derivative together, for the pair loop that needs both.
-    void evaluate(double r, double& w, double& dwdr) const
+    double value(double r) const
     {
-        w = value(r);
-        dwdr = derivative(r);
+        double w, dwdr;
+        evaluate(r, w, dwdr);
+        return w;
     }
 
     double derivative(double r) const
     {
-        const double q = r * invH_;
-        if (q >= 2.0) return 0.0;
-        const double s = 1.0 - 0.5 * q;
-        return -5.0 * sigma_ * invH_ * q * s * s * s;
+        double w, dwdr;
+        evaluate(r, w, dwdr);
+        return dwdr;
     }
 
 private:

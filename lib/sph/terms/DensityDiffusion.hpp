@@ -4,6 +4,7 @@
 // Molteni & Colagrossi (2009): rhoH = 0. Fourtakas et al. (2019): rhoH_ji is the hydrostatic density
 // difference between j and i, rho0 ((1 + rho0 g.x_ji / B)^(1/gamma) - 1), so that diffusion leaves a
 // fluid at rest in balance. The models that set it up are in sph/density/.
+#include "core/Pack.hpp"
 #include "core/Vector.hpp"
 
 #include <cmath>
@@ -20,14 +21,16 @@ struct DensityDiffusion {
     double eosGamma = 1.0;
     Vector<Dim> gravity = Vector<Dim>::Zero();
 
-    // The pair's share of the sum (without the factor delta h c0).
-    double pairSum(double rhoi, double rhoj, const Vector<Dim>& rij, double rDotGrad, double r2, double eta2,
-                   double volumej) const
+    // The pair's share of the sum (without the factor delta h c0); gDotRij = g . r_ij. T is double
+    // or Pack (core/Pack.hpp).
+    template <class T>
+    T pairSum(T rhoi, T rhoj, T gDotRij, T rDotGrad, T r2, double eta2, T volumej) const
     {
-        double difference = rhoj - rhoi;
+        T difference = rhoj - rhoi;
         if (hydrostatic) {
-            const double rhoGx = rho0 * gravity.dot(-rij); // rho0 g . x_ji
-            difference -= rho0 * (std::pow(1.0 + rhoGx / eosB, 1.0 / eosGamma) - 1.0);
+            const T rhoGx = rho0 * -gDotRij; // rho0 g . x_ji
+            const double b = eosB, exponent = 1.0 / eosGamma;
+            difference -= rho0 * (eachLane(1.0 + rhoGx / b, [=](double x) { return std::pow(x, exponent); }) - 1.0);
         }
         return -2.0 * difference * rDotGrad / (r2 + eta2) * volumej;
     }

@@ -30,13 +30,17 @@ struct ArtificialViscosity : ViscosityModel {
         return fmt::format("artificial (Monaghan), alpha = {:g}, beta = {:g}", alpha, beta);
     }
 
-    double pi(double rhoi, double rhoj, double vDotR, double r2) const
+    template <class T>
+    T pi(T rhoi, T rhoj, T vDotR, T r2) const
     {
-        if (vDotR >= 0.0) return 0.0;
-        const double muij = h * vDotR / (r2 + eta2);
-        return (-alpha * c0 * muij + beta * muij * muij) / (0.5 * (rhoi + rhoj));
+        const T muij = h * vDotR / (r2 + eta2);
+        return select(vDotR < 0.0, (-alpha * c0 * muij + beta * muij * muij) / (0.5 * (rhoi + rhoj)), splat<T>(0.0));
     }
-    double laminarFactor(double, double, double, double, double) const { return 0.0; }
+    template <class T>
+    T laminarFactor(T, T, T, T, T) const
+    {
+        return splat<T>(0.0);
+    }
 };
 
 } // namespace marea

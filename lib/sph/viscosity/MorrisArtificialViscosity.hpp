@@ -20,8 +20,13 @@ struct MorrisArtificialViscosity : ViscosityModel {
     std::string describe() const { return morris.describe() + " + " + artificial.describe(); }
     double maxTimeStep() const { return morris.maxTimeStep(); }
 
-    double pi(double rhoi, double rhoj, double vDotR, double r2) const { return artificial.pi(rhoi, rhoj, vDotR, r2); }
-    double laminarFactor(double mj, double rhoi, double rhoj, double rDotGrad, double r2) const
+    template <class T>
+    T pi(T rhoi, T rhoj, T vDotR, T r2) const
+    {
+        return artificial.pi(rhoi, rhoj, vDotR, r2);
+    }
+    template <class T>
+    T laminarFactor(T mj, T rhoi, T rhoj, T rDotGrad, T r2) const
     {
         return morris.laminarFactor(mj, rhoi, rhoj, rDotGrad, r2);
     }

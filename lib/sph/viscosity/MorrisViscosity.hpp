@@ -33,8 +33,13 @@ struct MorrisViscosity : ViscosityModel {
     std::string describe() const { return fmt::format("Morris laminar, nu = {:g} m2/s", nu); }
     double maxTimeStep() const { return 0.125 * h * h / nu; }
 
-    double pi(double, double, double, double) const { return 0.0; }
-    double laminarFactor(double mj, double rhoi, double rhoj, double rDotGrad, double r2) const
+    template <class T>
+    T pi(T, T, T, T) const
+    {
+        return splat<T>(0.0);
+    }
+    template <class T>
+    T laminarFactor(T mj, T rhoi, T rhoj, T rDotGrad, T r2) const
     {
         return mj * 2.0 * mu / (rhoi * rhoj) * rDotGrad / (r2 + eta2);
     }

@@ -10,8 +10,16 @@ struct NoViscosity : ViscosityModel {
 
     static NoViscosity read(const ModelEntries&, const ModelContext&) { return {}; }
     std::string describe() const { return "none (Euler)"; }
-    double pi(double, double, double, double) const { return 0.0; }
-    double laminarFactor(double, double, double, double, double) const { return 0.0; }
+    template <class T>
+    T pi(T, T, T, T) const
+    {
+        return splat<T>(0.0);
+    }
+    template <class T>
+    T laminarFactor(T, T, T, T, T) const
+    {
+        return splat<T>(0.0);
+    }
 };
 
 } // namespace marea

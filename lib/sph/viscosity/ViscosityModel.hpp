@@ -11,9 +11,11 @@
 //                                        the factor of v_ij of a term along the velocity
 //   beforePairLoop(...)                  a pass over the particles before the loop, for models with
 //                                        per-particle state (an SPS strain rate); nothing by default
-// Both forms are antisymmetric in the pair, so momentum is conserved exactly. Models are listed in
-// lib/formulation/ViscosityRegistry.hpp.
+// pi and laminarFactor are templates over the number type (double, or Pack: four neighbours at a
+// time), written with select() (core/Pack.hpp). Both forms are antisymmetric in the pair, so momentum is conserved
+// exactly. Models are listed in lib/formulation/ViscosityRegistry.hpp.
 #include "core/ModelEntries.hpp"
+#include "core/Pack.hpp"
 #include "sph/ModelContext.hpp"
 
 #include <limits>

@@ -26,6 +26,7 @@ struct GeneralisedWalls : WallModel {
     {
         t.wallsInSums = true;
         t.wallContinuity = false; // set from the fluid before each evaluation instead
+        t.mirroredWallVelocity = true;
         t.repulsiveWalls = false;
     }
 

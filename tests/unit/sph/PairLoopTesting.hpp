@@ -114,7 +114,9 @@ void ratesInto(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kern
                const WallFields<Dim>& walls, RateFields<Dim>& rates)
 {
     const WallFields<Dim> own = walls.viscousVelocity.empty() ? ownWallFields(p) : WallFields<Dim>{};
-    computeRates(p, cells, kernel, viscosityOf<Visc>(model.viscosity), termsOf(model),
+    PairTerms<Dim> terms = termsOf(model);
+    terms.mirroredWallVelocity = !walls.viscousVelocity.empty(); // walls given: their viscous velocity
+    computeRates(p, cells, kernel, viscosityOf<Visc>(model.viscosity), terms,
                  walls.viscousVelocity.empty() ? own : walls, rates);
 }
 
