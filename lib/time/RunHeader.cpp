@@ -1,4 +1,5 @@
 #include "time/RunHeader.hpp"
+#include "core/InstructionSet.hpp"
 
 #include <cstdlib>
 #include <fmt/format.h>
@@ -59,6 +60,7 @@ void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet
                policy ? fmt::format(", OMP_WAIT_POLICY={}", policy)
                : spin ? fmt::format(", waiting GOMP_SPINCOUNT={}", spin)
                       : std::string());
+    fmt::print(log, "Pair loop   : {}\n", describe(pairLoopInstructionSet()));
     fmt::print(log, "Particles   : {} fluid, {} wall ({} in all), {}D\n", p.fluidCount, p.wallCount(), p.size(), Dim);
     fmt::print(log, "Spacing     : dx = {:.6g} m, h = {:.6g} m\n", p.dx, p.h);
     fmt::print(log, "Fluid       : rho0 = {:.6g} kg/m^3, c0 = {:.6g} m/s, nu = {:.6g} m^2/s\n", setup.physics.rho0,
