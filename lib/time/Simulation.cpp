@@ -78,9 +78,12 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
     }
     stepInputs_ = timeStepInputsOf(setup, particles_.h, formulation_.models);
     rates_.resize(particles_.size());
-    walls_.viscousVelocity = particles_.velocity;
-    walls_.conducts = conductingWalls(particles_, setup.T);
-    walls_.conductionTemperature = particles_.temperature; // the walls' own; mirrored each evaluation if chosen
+    // Only what the pair terms read (25 bytes a particle otherwise unused).
+    if (formulation_.terms.mirroredWallVelocity) walls_.viscousVelocity = particles_.velocity;
+    if (formulation_.terms.conduction && !particles_.temperature.empty()) {
+        walls_.conducts = conductingWalls(particles_, setup.T);
+        walls_.conductionTemperature = particles_.temperature; // the walls' own; mirrored each evaluation if chosen
+    }
     updatePressure();
     if (freshStart) {
         // The wall model's start (the virtual walls' hydrostatic density).

@@ -383,8 +383,8 @@ void printSummary(const std::vector<SizeResult>& results, const std::vector<int>
 
     for (const auto& r : results)
         if (r.requested == 100000 && r.threads == 2)
-            fmt::print("  throughput at 100k, 2 threads: {} M particle-steps/s (target >= 3): {}\n", mega(r.pssMedian),
-                       verdict(r.pssMedian >= 3e6));
+            fmt::print("  throughput at 100k, 2 threads: {} M particle-steps/s (target >= 6): {}\n", mega(r.pssMedian),
+                       verdict(r.pssMedian >= 6e6));
     if (threadCounts.size() > 1) {
         const int base = threadCounts.front();
         for (const long long size : sizes)
@@ -395,7 +395,7 @@ void printSummary(const std::vector<SizeResult>& results, const std::vector<int>
                 const double speedUp = b->pssMedian / a->pssMedian;
                 fmt::print(
                     "  speed-up {} threads vs {} at {} fluid: {:.2f}x{}\n", threadCounts[k], base, a->fluid, speedUp,
-                    threadCounts[k] == 2 && base == 1 ? fmt::format(" (target >= 1.8): {}", verdict(speedUp >= 1.8))
+                    threadCounts[k] == 2 && base == 1 ? fmt::format(" (target >= 1.85): {}", verdict(speedUp >= 1.85))
                                                       : std::string());
             }
     }
