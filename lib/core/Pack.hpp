@@ -97,10 +97,6 @@ template <class F>
 {
     return (a[0] + a[1]) + (a[2] + a[3]);
 }
-[[gnu::always_inline]] inline double laneMax(Pack a)
-{
-    return std::fmax(std::fmax(a[0], a[1]), std::fmax(a[2], a[3]));
-}
 
 // Rows a, b, c, d become columns: afterwards a holds the first value of each row, b the second...
 // (eight shuffles; on AVX registers unpack and a lane permute).

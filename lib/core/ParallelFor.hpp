@@ -41,19 +41,6 @@ double parallelMax(IndexRange range, F&& f)
     return largest;
 }
 
-// The largest f(i) over range (0 when empty), with the neighbour loops' schedule. A maximum is
-// exact, so it does not depend on the thread count.
-template <class F>
-double parallelMaxDynamic(IndexRange range, F&& f)
-{
-    const std::ptrdiff_t begin = static_cast<std::ptrdiff_t>(range.begin);
-    const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(range.end);
-    double largest = 0.0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(max : largest)
-    for (std::ptrdiff_t i = begin; i < end; ++i) largest = std::max(largest, f(static_cast<std::size_t>(i)));
-    return largest;
-}
-
 // The largest f(begin, end) over blocks [begin, end) of range (0 when empty), handed out one block
 // at a time: for loops that work a block at a time (the pair loop's instruction-set variants).
 template <class F>
