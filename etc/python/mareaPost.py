@@ -175,6 +175,55 @@ def end_time(case):
     return case_dictionary(case, "system/controlDict").number("endTime")
 
 
+class Series:
+    """What a function object wrote: t (s), the columns after time by their header labels
+    (`columns[label]`, in the file's order) and `comments`, the file's header lines without '#'."""
+
+    def __init__(self, name, t, columns, comments):
+        self.name, self.t, self.columns, self.comments = name, t, columns, comments
+
+    def values(self):
+        """The columns after time as one array [time, column]."""
+        return np.column_stack(list(self.columns.values())) if self.columns else np.zeros((len(self.t), 0))
+
+
+def function_object_series(case, which):
+    """The Series of the function object of system/controlDict named `which`, or else of the first
+    one of type `which`: postProcessing/<name>/<start>/<name>.dat, one file per run start; after a
+    restart the later start's rows replace the earlier file's from that time on."""
+    functions = case_dictionary(case, "system/controlDict").entry("functions", {}) or {}
+    if which in functions:
+        name = which
+    else:
+        names = [n for n, entry in functions.items() if isinstance(entry, dict) and entry.get("type") == which]
+        if not names:
+            raise SystemExit(f"{case}/system/controlDict: no function object named or of type '{which}'")
+        name = names[0]
+    folder = os.path.join(case, "postProcessing", name)
+    starts = []
+    for start in os.listdir(folder) if os.path.isdir(folder) else []:
+        try:
+            starts.append((float(start), os.path.join(folder, start, name + ".dat")))
+        except ValueError:
+            continue
+    starts = sorted((t0, path) for t0, path in starts if os.path.isfile(path))
+    if not starts:
+        raise SystemExit(f"{folder}/<start>/{name}.dat: missing: run the case first (./Allrun)")
+    rows, comments = [], []
+    for k, (t0, path) in enumerate(starts):
+        with open(path) as f:
+            comments = [line[1:].strip() for line in f if line.startswith("#")]
+        data = np.loadtxt(path, comments="#", ndmin=2)
+        if k + 1 < len(starts):
+            data = data[data[:, 0] < starts[k + 1][0]] if len(data) else data
+        rows.append(data)
+    labels = comments[-1].split()[1:] if comments else []
+    data = np.vstack([r for r in rows if r.size]) if any(r.size for r in rows) else np.zeros((0, len(labels) + 1))
+    if data.shape[1] != len(labels) + 1:
+        raise SystemExit(f"{starts[-1][1]}: {data.shape[1]} columns, but its header names {len(labels) + 1}")
+    return Series(name, data[:, 0], {label: data[:, k + 1] for k, label in enumerate(labels)}, comments)
+
+
 def read_vtp(path):
     """(points N x 3, {name: array}) of a .vtp file, with VTK's reader."""
     import vtk

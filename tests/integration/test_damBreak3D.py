@@ -1,0 +1,67 @@
+"""The damBreak3D tutorial (SPHERIC Benchmark Test 2, Kleefsman et al. 2005: a 3-D dam break
+onto a box, z up, the modern preset) at reduced size, dx = 1/18 m (3,960 fluid particles; the
+tutorial runs 1/27 m) to t = 1 s, the wave's arrival and its first impact on the box, against the
+experiment's record that the tutorial carries (kleefsman2005.csv, 10 ms means; the simulated
+signals are averaged the same way by the tutorial's plotDamBreak3D.py), with the issue's targets:
+  - the wave's arrival at H2 (height above 0.05 m) within 0.05 s of the experiment's;
+  - the first impact on P1 (pressure above 1000 Pa) within 0.03 s of the experiment's;
+  - the RMS difference of the water heights at H2 and H4 under 10% of H = 0.55 m, here over
+    0-1 s (the tutorial's run gives 0-6 s);
+and at every write time no fluid particle inside the box or through the tank's walls, none
+dropped, the particles and masses those of constant/particles.h5. The peaks are printed, not
+checked: at this spacing P1 (21 mm above the floor) lies within the first particle layer."""
+import os
+import sys
+
+import numpy as np
+from mareaCase import (SOURCE_DIR, check, check_particles_conserved, prepare, read_state, region_box, run, set_dx,
+                       time_directories)
+
+sys.path.insert(0, os.path.join(SOURCE_DIR, "tutorials", "damBreak3D"))
+import plotDamBreak3D as reference  # noqa: E402  (the tutorial's experiment record and measures)
+
+END = 1.0             # s
+ARRIVAL_TOLERANCE = 0.05
+IMPACT_TOLERANCE = 0.03
+RMS_TOLERANCE = 0.10  # of the experiment's H
+
+case = prepare("tutorials/damBreak3D", "damBreak3D")
+# 1/18 m keeps the tutorial's column: 22 dx = 33 (1/27 m) and 10 dx = 15 (1/27 m).
+set_dx(case, 1.0 / 18.0)
+run("genParticles", case)
+log = run("wcsph", case, "-set", f"controlDict/endTime={END}", "-set", "controlDict/writeInterval=0.1")
+check("Preset      : modern" in log, "the log names the modern preset")
+check("Dropped 0 fluid particles" in log, "no fluid particle left the domain")
+
+probes, mine = reference.report(case)
+ref = reference.experiment()
+theirs = reference.measures(ref["t"], ref)
+check(abs(probes.t[-1] - END) < reference.BLOCK, f"the probes' last block at {probes.t[-1]:.3f} s")
+arrival = mine["arrival H2"] - theirs["arrival H2"]
+check(abs(arrival) < ARRIVAL_TOLERANCE, f"arrival at H2 {mine['arrival H2']:.3f} s, experiment "
+                                        f"{theirs['arrival H2']:.3f} s: {arrival:+.3f} s (within {ARRIVAL_TOLERANCE} s)")
+impact = mine["impact P1"] - theirs["impact P1"]
+check(abs(impact) < IMPACT_TOLERANCE, f"first impact on P1 {mine['impact P1']:.3f} s, experiment "
+                                      f"{theirs['impact P1']:.3f} s: {impact:+.3f} s (within {IMPACT_TOLERANCE} s)")
+for name in ("H2", "H4"):
+    rms = mine[f"rms {name}"] / reference.EXPERIMENT_H
+    check(rms < RMS_TOLERANCE, f"RMS height difference at {name} over 0-{END:g} s: {100 * rms:.1f}% of H "
+                               f"(under {100 * RMS_TOLERANCE:.0f}%)")
+for name in ("P1", "P3"):
+    print(f"not checked: peak {name} {mine[f'peak {name}'][0]:.0f} Pa, experiment {theirs[f'peak {name}'][0]:.0f} Pa")
+
+# Nothing passes a wall: every fluid particle inside the tank's walls (above its open top it may
+# splash) and none inside the box.
+tank_low, tank_high = region_box(case, "tank")
+box_low, box_high = region_box(case, "box")
+for name in time_directories(case):
+    s = read_state(f"{case}/{name}/state.h5")
+    x = s["position"][s["kind"] == 0]
+    outside_tank = np.any(x < tank_low, axis=1) | np.any(x[:, :2] > tank_high[:2], axis=1)
+    in_box = np.all((x > box_low) & (x < box_high), axis=1)
+    if outside_tank.any() or in_box.any():
+        raise AssertionError(f"t = {name}: {outside_tank.sum()} fluid particles through the tank's walls, "
+                             f"{in_box.sum()} inside the box")
+check(len(time_directories(case)) == round(END / 0.1),
+      f"no fluid particle through the tank's walls or inside the box at all {len(time_directories(case))} write times")
+check_particles_conserved(case)
