@@ -1,12 +1,13 @@
 """The case reader of the plot scripts and tests (etc/python/mareaPost.py): a vector entry written
 either way the dictionaries allow, OpenFOAM's (0 -9.81) or the YAML list [0, -9.81]; numbers that
-YAML 1.1 leaves as strings (1e-3); the initial-field forms; and a missing or malformed entry
-stopping with the file and the key."""
+YAML 1.1 leaves as strings (1e-3); the initial-field forms; a missing or malformed entry
+stopping with the file and the key; and a function object's series, found by name or type and
+spliced across a restart."""
 import os
 
 import numpy as np
 from mareaCase import WORK_DIR, check
-from mareaPost import case_dictionary, field_value, vector
+from mareaPost import case_dictionary, field_value, function_object_series, vector
 
 case = os.path.join(WORK_DIR, "mareaPostCase")
 os.makedirs(os.path.join(case, "system"), exist_ok=True)
@@ -56,3 +57,23 @@ check(np.array_equal(field_value(U, "regions/other"), [2, 3]), "{ uniform: [2, 3
 check(field_value(U, "regions/swirl") is None, "an expression has no single value")
 T = case_dictionary(case, "0/T")
 check(field_value(T, "internalField") == 20.0 and field_value(T, "regions/walls") == 60.0, "uniform 20, uniform 60")
+
+# A function object's .dat files, one per run start: the restart's rows replace the first run's
+# from its start time on.
+with open(os.path.join(case, "system", "controlDict"), "w") as f:
+    f.write("functions:\n  gauges: { type: waterLevel, points: [(0.5 0)] }\n  other: { type: probes }\n")
+for start, rows in (("0", [(0.0, 1.0), (0.1, 2.0), (0.2, 3.0)]), ("0.15", [(0.15, 20.0), (0.25, 30.0)])):
+    os.makedirs(os.path.join(case, "postProcessing", "gauges", start), exist_ok=True)
+    with open(os.path.join(case, "postProcessing", "gauges", start, "gauges.dat"), "w") as f:
+        f.write("# Function object: gauges\n# foot 0: (0.5 0)\n# time\tlevel(0.5,0)\n")
+        f.writelines(f"{t}\t{v}\n" for t, v in rows)
+for which in ("gauges", "waterLevel"):
+    series = function_object_series(case, which)
+    check(series.name == "gauges" and list(series.columns) == ["level(0.5,0)"], f"found by {which}: {series.name}")
+check(np.array_equal(series.t, [0.0, 0.1, 0.15, 0.25]) and np.array_equal(series.values()[:, 0], [1, 2, 20, 30]),
+      f"spliced at the restart: t {list(series.t)}")
+check("foot 0: (0.5 0)" in series.comments, "the header's comments kept")
+ok, message = stops(lambda: function_object_series(case, "other"), "postProcessing/other", "missing")
+check(ok, f"a function object that wrote nothing stops: {message}")
+ok, message = stops(lambda: function_object_series(case, "surgeFront"), "controlDict", "surgeFront")
+check(ok, f"no such function object stops: {message}")

@@ -25,21 +25,15 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
                                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
-from mareaPost import case_dictionary, kinematic_viscosity  # noqa: E402
+from mareaPost import case_dictionary, function_object_series, kinematic_viscosity  # noqa: E402
 
 
 def energy(case):
-    """(t, E) of postProcessing/energy/0/energy.dat (fieldStatistics), the kinetic energy in J."""
-    path = os.path.join(case, "postProcessing", "energy", "0", "energy.dat")
-    if not os.path.isfile(path):
-        raise SystemExit(f"{path} is missing: run the case first (./Allrun)")
-    with open(path) as f:
-        header = [line for line in f if line.startswith("#")][-1].lstrip("#").split()
-    names = [name.split("[")[0] for name in header if not name.startswith("[")]
-    data = np.atleast_2d(np.loadtxt(path, comments="#"))
-    if "kineticEnergy" not in names:
-        raise SystemExit(f"{path}: no kineticEnergy column in {names}")
-    return data[:, 0], data[:, names.index("kineticEnergy")]
+    """(t, E) of the case's function object `energy` (fieldStatistics), the kinetic energy in J."""
+    series = function_object_series(case, "energy")
+    if "kineticEnergy" not in series.columns:
+        raise SystemExit(f"{case}: postProcessing/energy has no kineticEnergy column ({list(series.columns)})")
+    return series.t, series.columns["kineticEnergy"]
 
 
 def decay(case):

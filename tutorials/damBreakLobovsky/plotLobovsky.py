@@ -15,7 +15,7 @@ values before the impact (up to 0.02) are the digitization's, not a pressure.
 
 Measures, for sensor 1 (the first wallPressure point): the first impact, the first T at which
 p/(rho0 g H) exceeds IMPACT_LEVEL; the mean of p/(rho0 g H) over T from 3 to 6; the peak.
-Reads postProcessing/<name>/0/<name>.dat of the case's wallPressure function object; writes
+Reads postProcessing/ of the case's wallPressure function object; writes
 damBreakLobovsky.png (every probe, and the experiment) in the first case.
 """
 import math
@@ -26,7 +26,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
                                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
-from mareaPost import case_dictionary, case_dx, formulation_of, region_box  # noqa: E402
+from mareaPost import case_dictionary, case_dx, formulation_of, function_object_series, region_box  # noqa: E402
 
 # Sensor 1, (T, p/(rho g H)), Lobovsky et al. (2014) as digitized (see above).
 EXPERIMENT_SENSOR1 = np.array([
@@ -48,19 +48,8 @@ MEAN_WINDOW = (3.0, 6.0)
 
 def wall_pressure(case):
     """(t, columns {label: p}, name) of the case's wallPressure function object."""
-    control = case_dictionary(case, "system/controlDict")
-    functions = control.entry("functions", {}) or {}
-    names = [n for n, entry in functions.items() if isinstance(entry, dict) and entry.get("type") == "wallPressure"]
-    if not names:
-        raise SystemExit(f"{case}/system/controlDict: no wallPressure function object")
-    name = names[0]
-    path = os.path.join(case, "postProcessing", name, "0", name + ".dat")
-    if not os.path.isfile(path):
-        raise SystemExit(f"{path}: missing: run ./Allrun first")
-    with open(path) as f:
-        header = [line for line in f if line.startswith("#")][-1].lstrip("#").split()
-    data = np.loadtxt(path, comments="#", ndmin=2)
-    return data[:, 0], {label: data[:, k + 1] for k, label in enumerate(header[1:])}, name
+    series = function_object_series(case, "wallPressure")
+    return series.t, series.columns, series.name
 
 
 class Column:

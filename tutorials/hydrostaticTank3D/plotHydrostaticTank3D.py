@@ -18,18 +18,9 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
                                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
-from mareaPost import case_dictionary, region_box, vector  # noqa: E402
+from mareaPost import case_dictionary, function_object_series, region_box, vector  # noqa: E402
 
 OBJECTS = ("depthProbes", "wallSensors")
-
-
-def read_series(case, name):
-    """(t, values[time, column]) of postProcessing/<name>/0/<name>.dat."""
-    path = os.path.join(case, "postProcessing", name, "0", f"{name}.dat")
-    if not os.path.isfile(path):
-        raise SystemExit(f"{path} is missing: run the case first (./Allrun)")
-    data = np.atleast_2d(np.loadtxt(path, comments="#"))
-    return data[:, 0], data[:, 1:]
 
 
 def probes(case):
@@ -42,7 +33,8 @@ def probes(case):
     out = []
     for name in OBJECTS:
         points = control.entry(f"functions/{name}/points")
-        t, p = read_series(case, name)
+        series = function_object_series(case, name)
+        t, p = series.t, series.values()
         if p.shape[1] != len(points):
             raise SystemExit(f"{case}: postProcessing/{name} has {p.shape[1]} columns, the controlDict "
                              f"{len(points)} points (probes of p only)")

@@ -27,7 +27,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ.get("MAREA_PROJECT_DIR") or
                                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."), "etc", "python"))
-from mareaPost import case_dictionary, case_dx, formulation_of, region_box  # noqa: E402
+from mareaPost import case_dictionary, case_dx, formulation_of, function_object_series, region_box  # noqa: E402
 
 
 def wavenumber(omega, depth, g):
@@ -75,22 +75,9 @@ class Flume:
 
 def gauges(case):
     """(t, feet x, levels per foot, name) of the case's first waterLevel function object."""
-    control = case_dictionary(case, "system/controlDict")
-    functions = control.entry("functions", {}) or {}
-    names = [n for n, entry in functions.items() if isinstance(entry, dict) and entry.get("type") == "waterLevel"]
-    if not names:
-        raise SystemExit(f"{case}/system/controlDict: no waterLevel function object")
-    name = names[0]
-    path = os.path.join(case, "postProcessing", name, "0", name + ".dat")
-    if not os.path.isfile(path):
-        raise SystemExit(f"{path}: missing: run ./Allrun first")
-    feet = []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("# foot"):
-                feet.append(float(line.split("(")[1].split()[0]))
-    data = np.loadtxt(path, comments="#", ndmin=2)
-    return data[:, 0], feet, data[:, 1:], name
+    series = function_object_series(case, "waterLevel")
+    feet = [float(line.split("(")[1].split()[0]) for line in series.comments if line.startswith("foot")]
+    return series.t, feet, series.values(), series.name
 
 
 def harmonics(t, level, omega):
