@@ -87,6 +87,10 @@ template <class F>
 }
 
 // Is the mask true in any lane?
+[[gnu::always_inline]] inline bool anyLane(bool m)
+{
+    return m;
+}
 [[gnu::always_inline]] inline bool anyLane(PackMask m)
 {
     return (m[0] | m[1] | m[2] | m[3]) != 0;

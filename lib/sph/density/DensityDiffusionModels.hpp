@@ -63,9 +63,7 @@ struct FourtakasDiffusion {
         t.diffusion.on = true;
         t.diffusion.hydrostatic = true;
         t.diffusion.scale = scale;
-        t.diffusion.rho0 = rho0;
-        t.diffusion.eosB = eosB;
-        t.diffusion.eosGamma = eosGamma;
+        t.diffusion.setEquationOfState(rho0, eosB, eosGamma);
         t.diffusion.gravity = t.gravity;
     }
 };

@@ -4,9 +4,17 @@
 // Molteni & Colagrossi (2009): rhoH = 0. Fourtakas et al. (2019): rhoH_ji is the hydrostatic density
 // difference between j and i, rho0 ((1 + rho0 g.x_ji / B)^(1/gamma) - 1), so that diffusion leaves a
 // fluid at rest in balance. The models that set it up are in sph/density/.
+//
+// rhoH is taken per pair, so it is evaluated as rho0 a P(a), a = rho0 g.x_ji / B, P the binomial
+// series of ((1 + a)^(1/gamma) - 1)/a to degree 10: a handful of multiply-adds in every lane
+// instead of a pow per lane, which took a fifth of a 3-D dam break's run. |a| = gamma g |x_ji| / c0^2
+// is below 0.01 in a weakly compressible flow (c0^2 >> g H, |x_ji| <= 2h << H); up to 0.03 the
+// series' remainder, below |a|^11/(1 - |a|) = 2e-17, is under half an ulp, and beyond it (never in
+// a sound case) the lane takes pow.
 #include "core/Pack.hpp"
 #include "core/Vector.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace marea {
@@ -21,6 +29,37 @@ struct DensityDiffusion {
     double eosGamma = 1.0;
     Vector<Dim> gravity = Vector<Dim>::Zero();
 
+    static constexpr int seriesDegree = 10;
+    static constexpr double seriesBound = 0.03;
+    // The binomial coefficients C(1/gamma, n), n = 1 .. seriesDegree (set with setEquationOfState).
+    std::array<double, seriesDegree> binomial{1.0}; // gamma = 1: (1 + a) - 1 = a
+
+    void setEquationOfState(double rho0_, double B, double gamma)
+    {
+        rho0 = rho0_;
+        eosB = B;
+        eosGamma = gamma;
+        const double k = 1.0 / gamma;
+        double c = 1.0;
+        for (int n = 1; n <= seriesDegree; ++n) {
+            c *= (k - (n - 1)) / n;
+            binomial[n - 1] = c;
+        }
+    }
+
+    // (1 + a)^(1/gamma) - 1, without the cancellation of the subtraction.
+    template <class T>
+    T hydrostaticRatioMinusOne(T a) const
+    {
+        T sum = splat<T>(binomial[seriesDegree - 1]);
+        for (int n = seriesDegree - 2; n >= 0; --n) sum = binomial[n] + a * sum;
+        const T series = a * sum;
+        const Mask<T> outside = a * a > seriesBound * seriesBound;
+        if (!anyLane(outside)) return series;
+        const double exponent = 1.0 / eosGamma;
+        return select(outside, eachLane(a, [=](double x) { return std::pow(1.0 + x, exponent) - 1.0; }), series);
+    }
+
     // The pair's share of the sum (without the factor delta h c0); gDotRij = g . r_ij. T is double
     // or Pack (core/Pack.hpp).
     template <class T>
@@ -28,9 +67,8 @@ struct DensityDiffusion {
     {
         T difference = rhoj - rhoi;
         if (hydrostatic) {
-            const T rhoGx = rho0 * -gDotRij; // rho0 g . x_ji
-            const double b = eosB, exponent = 1.0 / eosGamma;
-            difference -= rho0 * (eachLane(1.0 + rhoGx / b, [=](double x) { return std::pow(x, exponent); }) - 1.0);
+            const T a = rho0 * -gDotRij / eosB; // rho0 g . x_ji / B
+            difference -= rho0 * hydrostaticRatioMinusOne(a);
         }
         return -2.0 * difference * rDotGrad / (r2 + eta2) * volumej;
     }

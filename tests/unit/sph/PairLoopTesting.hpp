@@ -87,9 +87,7 @@ PairTerms<Dim> termsOf(const PairSetup<Dim>& m)
     t.diffusion.on = m.diffusion != DensityDiffusionKind::none;
     t.diffusion.hydrostatic = m.diffusion == DensityDiffusionKind::fourtakas;
     t.diffusion.scale = m.diffusionScale;
-    t.diffusion.rho0 = m.rho0;
-    t.diffusion.eosB = m.eosB;
-    t.diffusion.eosGamma = m.eosGamma;
+    t.diffusion.setEquationOfState(m.rho0, m.eosB, m.eosGamma);
     t.diffusion.gravity = m.gravity;
     t.conduction = m.conduction;
     t.conductionScale = m.conductionScale;

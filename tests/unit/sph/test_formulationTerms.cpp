@@ -276,6 +276,26 @@ TEST(DensityDiffusion, FourtakasKeepsHydrostaticDensityMolteniDoesNot)
     EXPECT_GT(std::fabs(molteni.densityRate[top]), 1e-3);
 }
 
+TEST(DensityDiffusion, HydrostaticRatioSeriesMatchesPow)
+{
+    // Fourtakas' (1 + a)^(1/gamma) - 1 by its binomial series, against pow: to a few ulps of the
+    // result over the series' range, and pow itself beyond it; four lanes at once give each
+    // lane's scalar value bit for bit.
+    for (const double gamma : {1.0, 1.4, 7.0, 100.0}) {
+        DensityDiffusion<3> d;
+        d.setEquationOfState(1000.0, 1.0e5, gamma);
+        for (double a = -0.03; a <= 0.03; a += 0.0007) {
+            const double exact = std::expm1(std::log1p(a) / gamma);
+            EXPECT_NEAR(d.hydrostaticRatioMinusOne(a), exact, 4e-16 * std::fabs(exact)) << gamma << " " << a;
+        }
+        for (const double a : {-0.2, 0.05, 0.5})
+            EXPECT_EQ(d.hydrostaticRatioMinusOne(a), std::pow(1.0 + a, 1.0 / gamma) - 1.0);
+        const Pack lanes{-0.011, 0.004, 0.2, 1e-9};
+        const Pack packed = d.hydrostaticRatioMinusOne(lanes);
+        for (int l = 0; l < packWidth; ++l) EXPECT_EQ(packed[l], d.hydrostaticRatioMinusOne(lanes[l])) << l;
+    }
+}
+
 TEST(Periodic, LatticeWithUniformVelocityKeepsIt)
 {
     // Doubly periodic 16 x 16 lattice moving at a uniform velocity: 200 steps later every
