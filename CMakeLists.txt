@@ -28,6 +28,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CLI11 REQUIRED)
 find_package(muparser REQUIRED)
 find_package(fmt REQUIRED)
+# OpenMPI's C API for the domain decomposition (lib/parallel); a run on one process never starts MPI.
+find_package(MPI REQUIRED COMPONENTS C)
 
 # Warnings apply to our own targets only, never to third-party headers.
 add_library(marea_warnings INTERFACE)

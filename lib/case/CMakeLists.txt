@@ -6,6 +6,7 @@ target_sources(marea_case PRIVATE
   PhysicalProperties.cpp
   MotionProperties.cpp
   DampingZones.cpp
+  DecomposeParDict.cpp
   InitialFields.cpp
   CaseSetup.cpp
   ParticleDict.cpp

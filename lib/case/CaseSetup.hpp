@@ -3,6 +3,7 @@
 // with any bad dictionary stops here, before anything is written.
 #include "case/ControlDict.hpp"
 #include "case/DampingZones.hpp"
+#include "case/DecomposeParDict.hpp"
 #include "case/InitialFields.hpp"
 #include "case/MotionProperties.hpp"
 #include "case/PhysicalProperties.hpp"
@@ -34,6 +35,8 @@ struct CaseSetup {
     std::optional<MotionProperties> motion; // walls moving as prescribed
     std::vector<DampingZone> damping;       // sponge layers (a wave flume's beach)
     OverrideMap overrides;                  // the -set entries, applied again when a dictionary is reread
+    // system/decomposeParDict, for a run with -parallel (wcsph reads it); none: one process.
+    std::optional<DecompositionSettings> decomposition;
 };
 
 CaseSetup readCase(const std::filesystem::path& caseDir, int dimension, const OverrideMap& overrides);

@@ -6,6 +6,12 @@
 // cells visited cover 25 h^2 instead of 36 h^2 around a 2h support in 2D, so fewer
 // candidates are rejected. Along a periodic axis the cells wrap around, and the query hands
 // each candidate with the shift that brings it next to the point.
+//
+// With a domain decomposition each process lists only a window of the global grid (setWindow):
+// the cells around its own particles and their ghosts. A particle's cell is found from the global
+// grid's origin and spacing and then offset, so every process puts a particle in the cell the
+// serial run does, and a query visits the same cells in the same order: the neighbour sums come
+// out bit for bit as in serial.
 #include "core/Vector.hpp"
 
 #include <omp.h>
@@ -40,6 +46,8 @@ public:
                 throw std::invalid_argument("a periodic axis must be at least three kernel supports long");
             invCell_[d] = periodic[d] ? static_cast<double>(cells_[d]) / extent : 1.0 / cellSize;
             period_[d] = extent;
+            offset_[d] = 0;
+            window_[d] = cells_[d];
             cellCount_ *= cells_[d];
             anyPeriodic_ = anyPeriodic_ || periodic[d];
         }
@@ -47,6 +55,28 @@ public:
             throw std::invalid_argument("the domain holds more than 4e9 cells of the neighbour search: shrink the "
                                         "domain (system/particleDict) or coarsen dx");
         cellStart_.assign(static_cast<std::size_t>(cellCount_) + 1, 0);
+    }
+
+    // Lists only the global cells first[d] .. last[d] (inclusive) of each axis from now on; a
+    // particle outside them is outside the grid for build(). Not along a periodic axis.
+    void setWindow(const std::array<std::int64_t, Dim>& first, const std::array<std::int64_t, Dim>& last)
+    {
+        if (anyPeriodic_) throw std::invalid_argument("a window of the cells along a periodic axis");
+        cellCount_ = 1;
+        for (int d = 0; d < Dim; ++d) {
+            offset_[d] = std::clamp<std::int64_t>(first[static_cast<std::size_t>(d)], 0, cells_[d] - 1);
+            window_[d] =
+                std::clamp<std::int64_t>(last[static_cast<std::size_t>(d)], offset_[d], cells_[d] - 1) - offset_[d] + 1;
+            cellCount_ *= window_[d];
+        }
+        cellStart_.assign(static_cast<std::size_t>(cellCount_) + 1, 0);
+    }
+
+    // The global cell of a point along axis d (clamped to the grid), as the queries find it.
+    std::int64_t globalCell(const Vector<Dim>& point, int d) const
+    {
+        return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((point[d] - lower_[d]) * invCell_[d])), 0,
+                                        cells_[d] - 1);
     }
 
     // Sorts the particles into cells; returns the index of the first particle outside the
@@ -114,30 +144,30 @@ public:
     void forEachCandidateRange(const Vector<Dim>& point, F&& f) const
     {
         std::int64_t c[Dim];
-        for (int d = 0; d < Dim; ++d)
-            c[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((point[d] - lower_[d]) * invCell_[d])),
-                                            0, cells_[d] - 1);
+        for (int d = 0; d < Dim; ++d) c[d] = globalCell(point, d);
         if (anyPeriodic_) {
             forEachPeriodicCell(c, f);
             return;
         }
+        // The cells around c, of the window (local indices: the global ones less offset_).
+        std::int64_t from[Dim], to[Dim];
+        for (int d = 0; d < Dim; ++d) {
+            from[d] = std::max<std::int64_t>(c[d] - reach_, offset_[d]) - offset_[d];
+            to[d] = std::min<std::int64_t>(c[d] + reach_, offset_[d] + window_[d] - 1) - offset_[d];
+            if (from[d] > to[d]) return; // a point beyond the window: no particle listed is near it
+        }
         const Vector<Dim> noShift = Vector<Dim>::Zero();
-        const std::int64_t x0 = std::max<std::int64_t>(c[0] - reach_, 0);
-        const std::int64_t x1 = std::min<std::int64_t>(c[0] + reach_, cells_[0] - 1);
+        const std::int64_t x0 = from[0], x1 = to[0];
         auto visitRow = [&](std::int64_t rowOffset) {
             const std::uint32_t begin = cellStart_[static_cast<std::size_t>(rowOffset + x0)];
             const std::uint32_t end = cellStart_[static_cast<std::size_t>(rowOffset + x1 + 1)];
             if (begin < end) f(begin, end, noShift);
         };
-        const std::int64_t y0 = std::max<std::int64_t>(c[1] - reach_, 0),
-                           y1 = std::min<std::int64_t>(c[1] + reach_, cells_[1] - 1);
         if constexpr (Dim == 2) {
-            for (std::int64_t y = y0; y <= y1; ++y) visitRow(y * cells_[0]);
+            for (std::int64_t y = from[1]; y <= to[1]; ++y) visitRow(y * window_[0]);
         } else {
-            const std::int64_t z0 = std::max<std::int64_t>(c[2] - reach_, 0),
-                               z1 = std::min<std::int64_t>(c[2] + reach_, cells_[2] - 1);
-            for (std::int64_t z = z0; z <= z1; ++z)
-                for (std::int64_t y = y0; y <= y1; ++y) visitRow((z * cells_[1] + y) * cells_[0]);
+            for (std::int64_t z = from[2]; z <= to[2]; ++z)
+                for (std::int64_t y = from[1]; y <= to[1]; ++y) visitRow((z * window_[1] + y) * window_[0]);
         }
     }
 
@@ -302,8 +332,10 @@ private:
         for (int d = 0; d < Dim; ++d) {
             const double s = (p[d] - lower_[d]) * invCell_[d];
             if (!(s >= 0.0) || s >= static_cast<double>(cells_[d])) return std::nullopt; // also catches NaN
-            index += static_cast<std::int64_t>(s) * stride;
-            stride *= cells_[d];
+            const std::int64_t k = static_cast<std::int64_t>(s) - offset_[d];
+            if (k < 0 || k >= window_[d]) return std::nullopt;
+            index += k * stride;
+            stride *= window_[d];
         }
         return index;
     }
@@ -316,8 +348,10 @@ private:
     bool anyPeriodic_ = false;
     double invCell_[Dim];
     double period_[Dim];
-    std::int64_t cells_[Dim];
-    std::int64_t cellCount_;
+    std::int64_t cells_[Dim];  // of the global grid
+    std::int64_t offset_[Dim]; // the window: its first global cell and its cells, per axis
+    std::int64_t window_[Dim];
+    std::int64_t cellCount_; // in the window
     std::vector<std::uint32_t> cellStart_, sorted_;
     std::vector<std::uint32_t> blockTotals_; // of inclusiveScan, one per thread
     std::vector<std::uint32_t> split_;       // of build: the cells of each thread

@@ -1,7 +1,11 @@
 #pragma once
-// The particle store: structure of arrays, the owned fluid first, then the owned walls (the
-// ranges fluid() and walls(); with a domain decomposition, ghost ranges follow them). Loops
-// name the range they need and ask isFluid(j) of a neighbour, never the index arithmetic. Ids are
+// The particle store: structure of arrays, the fluid first, then the walls. With a domain
+// decomposition (parallel/ParticleExchange.hpp) each kind is the particles this process owns
+// followed by its ghosts, copies of other processes' particles near its own:
+//   [owned fluid | ghost fluid | owned walls | ghost walls]
+// fluid() and walls() are the owned ranges, which the integrators, rates and filters loop over;
+// a neighbour j is fluid when j < fluidCount, ghost or not. Serial runs have no ghosts. Loops name
+// the range they need and ask isFluid(j) of a neighbour, never the index arithmetic. Ids are
 // stable labels for output and for the neighbour order; array order may change.
 #include "core/IndexRange.hpp"
 #include "core/ParticleKind.hpp"
@@ -15,9 +19,10 @@ namespace marea {
 
 // The ranges of a particle set as a small value, for the hot loops to hold in registers.
 struct ParticleRanges {
-    IndexRange fluid, walls;
+    IndexRange fluid, walls; // the owned ones
+    std::size_t fluidEnd;    // the fluid's end, ghosts included
     // Is neighbour j a fluid particle? (With ghosts: the owned or the ghost fluid.)
-    bool isFluid(std::size_t j) const { return j < fluid.end; }
+    bool isFluid(std::size_t j) const { return j < fluidEnd; }
 };
 
 template <int Dim>
@@ -35,17 +40,34 @@ struct ParticleSet {
     std::vector<std::int64_t> id;
     std::vector<std::int32_t> region; // index into regions
     std::vector<Region> regions;
-    std::size_t fluidCount = 0;
-    double dx = 0.0; // initial spacing
-    double h = 0.0;  // smoothing length, uniform
+    std::size_t fluidCount = 0;                 // fluid particles in the arrays, ghosts included
+    std::size_t ghostFluid = 0, ghostWalls = 0; // the ghosts at the end of each kind
+    double dx = 0.0;                            // initial spacing
+    double h = 0.0;                             // smoothing length, uniform
 
     std::size_t size() const { return position.size(); }
     std::size_t wallCount() const { return size() - fluidCount; }
     bool isFluid(std::size_t i) const { return i < fluidCount; }
-    IndexRange fluid() const { return {0, fluidCount}; }
-    IndexRange walls() const { return {fluidCount, size()}; }
-    IndexRange all() const { return {0, size()}; }
-    ParticleRanges ranges() const { return {fluid(), walls()}; }
+    IndexRange fluid() const { return {0, fluidCount - ghostFluid}; }
+    IndexRange walls() const { return {fluidCount, size() - ghostWalls}; }
+    IndexRange all() const { return {0, size()}; } // ghosts included
+    ParticleRanges ranges() const { return {fluid(), walls(), fluidCount}; }
 };
+
+// Calls f(field) for every per-particle field of p (an optional one may be empty).
+template <int Dim, class F>
+void forEachField(ParticleSet<Dim>& p, F&& f)
+{
+    f(p.position);
+    f(p.velocity);
+    f(p.normal);
+    f(p.mass);
+    f(p.density);
+    f(p.pressure);
+    f(p.temperature);
+    f(p.transportCorrection);
+    f(p.id);
+    f(p.region);
+}
 
 } // namespace marea

@@ -39,13 +39,17 @@ RunTime<Dim>::RunTime(const CaseSetup& setup, Simulation<Dim>& simulation, const
       wallStart_(std::chrono::steady_clock::now()), startTime_(simulation.time()), firstStep_(simulation.step())
 {
     // Validated (and their files opened) only once everything else is known to be good.
+    // With a domain decomposition the master alone writes their files (from every process's
+    // particles); the others only validate them.
     const Formulation<Dim>& solverFormulation = simulation.formulation();
-    functions_ = makeFunctionObjects<Dim>(setup.control.functions, setup.caseDir, startTime_,
-                                          {simulation.particles().regions, solverFormulation.models.kernel,
-                                           setup.gravity, restPressureOf(solverFormulation.eos)});
+    const FunctionObjectCase on{simulation.particles().regions, solverFormulation.models.kernel, setup.gravity,
+                                restPressureOf(solverFormulation.eos)};
+    functions_ = master() ? makeFunctionObjects<Dim>(setup.control.functions, setup.caseDir, startTime_, on)
+                          : buildFunctionObjects<Dim>(setup.control.functions, on);
     auto formulation = simulation_.formulation().describe();
     formulation.emplace_back("Integrator", simulation_.integrator().describe());
-    printRunHeader(log_, setup_, simulation_.particles(), start_.commandLine, formulation);
+    printRunHeader(log_, setup_, simulation_.allParticles(), start_.commandLine, formulation);
+    if (simulation_.communicator().parallel()) fmt::print(log_, "{}\n", simulation_.describeDecomposition());
     if (control_.dropLeavingParticles) {
         fmt::print(log_, "Leaving     : fluid particles that leave the domain are dropped and counted "
                          "(particlesLeavingDomain drop), in postProcessing/droppedParticles\n\n");
@@ -72,10 +76,10 @@ void RunTime<Dim>::start()
     simulation_.evaluateStartRates();
     if (start_.fresh) {
         // ParaView shows the start as time 0, from files kept apart from the inputs of 0/.
-        const auto& p = simulation_.particles();
-        writer_.writeInitial(vtpOf(p, true), vtpOf(p, false));
+        const auto& p = simulation_.allParticles();
+        if (master()) writer_.writeInitial(vtpOf(p, true), vtpOf(p, false));
     }
-    for (auto& f : functions_) f->execute(simulation_.particles(), simulation_.time(), simulation_.step());
+    executeFunctions();
     warnFixedStep();
     startSeconds_ = clockSeconds();
     startPhases_ = simulation_.phases();
@@ -131,18 +135,24 @@ void RunTime<Dim>::step()
     const double nextWrite = schedule_->nextWriteTime();
     if (std::fabs(simulation_.time() - nextWrite) <= 1e-9 * control_.writeInterval) simulation_.landOn(nextWrite);
     const double functionsStart = clockSeconds();
-    for (auto& f : functions_) f->execute(simulation_.particles(), simulation_.time(), simulation_.step());
+    executeFunctions();
     const double clock = clockSeconds();
     functionSeconds_ += clock - functionsStart;
-    const bool writeNow = schedule_->due(simulation_.time(), simulation_.step(), clock);
+    const Communicator& processes = simulation_.communicator();
+    // Decided alike on every process (a clockTime write, a signal, a changed controlDict).
+    const bool writeNow = processes.any(schedule_->due(simulation_.time(), simulation_.step(), clock));
     if (writeNow || clock - lastReport_ >= 1.0) {
         lastReport_ = clock;
         report(dt);
     }
     if (writeNow) write();
-    if (StopSignals::requested()) stopReason_ = StopSignals::signal() == SIGINT ? "SIGINT" : "SIGTERM";
+    if (processes.any(StopSignals::requested())) stopReason_ = StopSignals::signal() == SIGINT ? "SIGINT" : "SIGTERM";
     if (control_.runTimeModifiable) {
-        if (auto changed = watcher_.poll(clock, log_)) {
+        std::optional<ControlSettings> changed;
+        if (master()) changed = watcher_.poll(clock, log_);
+        if (processes.any(changed.has_value()) && !changed)
+            changed = readControlDict(setup_.caseDir, controlOverrides(setup_));
+        if (changed) {
             control_ = *changed;
             schedule_.emplace(control_, simulation_.time(), clock);
             simulation_.setReorderEvery(control_.reorderEvery);
@@ -197,7 +207,22 @@ void RunTime<Dim>::write()
     ++writes_;
     lastWrittenTime_ = t;
     fmt::print(log_, "    Writing time {}\n", name);
-    purge();
+    if (master()) purge();
+}
+
+template <int Dim>
+void RunTime<Dim>::executeFunctions()
+{
+    if (functions_.empty()) return;
+    const ParticleSet<Dim>& all = simulation_.allParticles();
+    if (!master()) return;
+    for (auto& f : functions_) f->execute(all, simulation_.time(), simulation_.step());
+}
+
+template <int Dim>
+bool RunTime<Dim>::master() const
+{
+    return simulation_.communicator().isMaster();
 }
 
 // purgeWrite: only the newest N time directories stay (the initial state is not one).
@@ -221,7 +246,8 @@ RunSummary RunTime<Dim>::end()
     if (!started_) start();
     const double t = simulation_.time();
     if (writeAtStop_ && lastWrittenTime_ != t && (t > startTime_ || control_.stopAt == StopAt::writeNow)) write();
-    for (auto& f : functions_) f->finish();
+    if (master())
+        for (auto& f : functions_) f->finish();
     const double wall = clockSeconds();
     RunSummary summary{t, simulation_.step() - firstStep_, writes_, wall, simulation_.phases()};
     if (stopReason_) fmt::print(log_, "\nStopped at time {:.9g} on {} (the last state is written)\n", t, stopReason_);
@@ -229,9 +255,10 @@ RunSummary RunTime<Dim>::end()
     if (control_.dropLeavingParticles)
         fmt::print(log_, "Dropped {} fluid particles that left the domain\n", simulation_.droppedTotal());
     printTimeShares(summary);
+    const auto& p = simulation_.particles();
+    const std::size_t ownedParticles = simulation_.communicator().sum(p.fluid().size() + p.walls().size());
     fmt::print(log_, "{} steps, {:.3g} particle-steps/s\n\nEnd\n", summary.steps,
-               static_cast<double>(summary.steps) * static_cast<double>(simulation_.particles().size()) /
-                   std::max(wall, 1e-9));
+               static_cast<double>(summary.steps) * static_cast<double>(ownedParticles) / std::max(wall, 1e-9));
     return summary;
 }
 

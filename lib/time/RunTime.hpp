@@ -60,6 +60,8 @@ public:
 
 private:
     void start();
+    void executeFunctions();
+    bool master() const;
     void write();
     void purge();
     void report(double dt);

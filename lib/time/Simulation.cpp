@@ -1,6 +1,7 @@
 #include "time/Simulation.hpp"
 
 #include "formats/TimeName.hpp"
+#include "particles/GatherParticles.hpp"
 #include "particles/ParticleSetIO.hpp"
 #include "sph/FluidRates.hpp"
 #include "sph/density/SummationDensity.hpp"
@@ -70,6 +71,10 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
       dropLeaving_(setup.control.dropLeavingParticles), damping_(setup.damping), time_(startTime), step_(startStep),
       deltaT_(setup.control.deltaT)
 {
+    if (decomposed()) {
+        refuseUndecomposable(domain);
+        decomposeAtStart();
+    }
     if (formulation_.terms.transportVelocity()) {
         // v~ - v comes from a restart's state.h5; a fresh start (or a state written without
         // the transport velocity) starts from v~ = v.
@@ -98,6 +103,7 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
         walls_.conducts = conductingWalls(particles_, setup.T);
         walls_.conductionTemperature = particles_.temperature; // the walls' own; mirrored each evaluation if chosen
     }
+    if (decomposed()) addGhosts();
     updatePressure();
     if (freshStart) {
         // The wall model's start (the virtual walls' hydrostatic density).
@@ -107,6 +113,7 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
                 walls.initialise(particles_, cells_, kernel, eos, formulation_.terms.gravity);
             },
             formulation_.models.walls, formulation_.kernel, formulation_.eos);
+        if (decomposed()) halo_.forward(communicator_, particles_.density);
         updatePressure();
     }
 }
@@ -160,14 +167,37 @@ void Simulation<Dim>::updatePressure()
 template <int Dim>
 void Simulation<Dim>::buildCells()
 {
+    if (decomposed()) setCellWindow();
     const auto outside = cells_.build(particles_.position, &particles_.id);
-    if (!outside) return;
+    if (!communicator_.any(outside.has_value())) return;
     checkParticles(); // names the fluid particle that left
-    const std::size_t i = *outside;
-    throw RunError(fmt::format("wall particle {} at ({}) lies outside the domain of constant/particles.h5\n"
-                               "    hint: widen 'domain' in system/particleDict and run genParticles again",
-                               particles_.id[i],
-                               fmt::join(particles_.position[i].data(), particles_.position[i].data() + Dim, " ")));
+    std::optional<std::string> message;
+    if (outside) {
+        const std::size_t i = *outside;
+        message = fmt::format("wall particle {} at ({}) lies outside the domain of constant/particles.h5\n"
+                              "    hint: widen 'domain' in system/particleDict and run genParticles again",
+                              particles_.id[i],
+                              fmt::join(particles_.position[i].data(), particles_.position[i].data() + Dim, " "));
+    }
+    failEverywhere(message);
+}
+
+// The same RunError on every process, so that all of them write the last good state and stop with
+// one status: the message of the lowest process that has one.
+template <int Dim>
+void Simulation<Dim>::failEverywhere(const std::optional<std::string>& localMessage) const
+{
+    const long long none = communicator_.size();
+    const long long from = communicator_.min(localMessage ? static_cast<long long>(communicator_.rank()) : none);
+    std::string message = localMessage.value_or("");
+    communicator_.broadcast(message, static_cast<int>(from));
+    throw RunError(message);
+}
+
+template <int Dim>
+void Simulation<Dim>::failIfAny(const std::optional<std::string>& localMessage) const
+{
+    if (communicator_.any(localMessage.has_value())) failEverywhere(localMessage);
 }
 
 template <int Dim>
@@ -183,13 +213,15 @@ void Simulation<Dim>::checkParticles() const
         return in;
     };
     // Checked every step, so in parallel; the lowest bad index is reported, whatever the threads.
-    std::size_t firstBad = p.fluidCount;
+    const std::size_t owned = p.fluid().end;
+    std::size_t firstBad = owned;
 #pragma omp parallel for schedule(static) reduction(min : firstBad)
-    for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(p.fluidCount); ++ii) {
+    for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(owned); ++ii) {
         const std::size_t i = static_cast<std::size_t>(ii);
         if (!finite(i) || !inside(i)) firstBad = std::min(firstBad, i);
     }
-    if (firstBad < p.fluidCount) {
+    std::optional<std::string> message;
+    if (firstBad < owned) {
         const std::size_t i = firstBad;
         const bool isFinite = finite(i);
         std::string x, v;
@@ -205,11 +237,12 @@ void Simulation<Dim>::checkParticles() const
                                      fixedOver_->deltaT)
             : isFinite ? "check the walls enclose the fluid, or widen 'domain' in system/particleDict"
                        : "the run became unstable: lower maxCo in system/controlDict, or add artificial viscosity";
-        throw RunError(fmt::format("particle {} {} at time {:.6g}: position ({}), velocity ({}), density {:.6g}\n"
-                                   "    hint: {}",
-                                   p.id[i], isFinite ? "left the domain" : "has a value that is not finite", time_, x,
-                                   v, p.density[i], hint));
+        message = fmt::format("particle {} {} at time {:.6g}: position ({}), velocity ({}), density {:.6g}\n"
+                              "    hint: {}",
+                              p.id[i], isFinite ? "left the domain" : "has a value that is not finite", time_, x, v,
+                              p.density[i], hint);
     }
+    failIfAny(message);
 }
 
 template <int Dim>
@@ -219,12 +252,16 @@ void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
         const PhaseTimer timer(phases_.neighbourSearch);
         if (cells_.periodic())
             parallelFor(particles_.fluid(), [&](std::size_t i) { cells_.wrap(particles_.position[i]); });
+        if (decomposed()) refreshGhosts();
         buildCells();
     }
     const PhaseTimer timer(phases_.pairLoops);
     const Formulation<Dim>& f = formulation_;
-    if (f.models.summationDensity)
+    const bool ghosts = decomposed();
+    if (f.models.summationDensity) {
         std::visit([&](const auto& kernel) { sumDensity(particles_, cells_, kernel, f.wallsInSums()); }, f.kernel);
+        if (ghosts) halo_.forward(communicator_, particles_.density);
+    }
     updatePressure();
     // The state of the walls and of the energy model before the pair loop (the generalised
     // wall's extrapolation, the mirrored wall temperature).
@@ -235,12 +272,21 @@ void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
         f.models.walls, f.kernel, f.eos);
     std::visit([&](const auto& energy, const auto& kernel) { energy.beforeRates(particles_, cells_, kernel, walls_); },
                f.models.energy, f.kernel);
+    if (ghosts) {
+        // What the wall and energy models set on the owned walls, on their ghosts too.
+        halo_.forward(communicator_, particles_.density);
+        halo_.forward(communicator_, particles_.pressure);
+        if (communicator_.any(!walls_.viscousVelocity.empty())) halo_.forward(communicator_, walls_.viscousVelocity);
+        if (communicator_.any(!walls_.conductionTemperature.empty()))
+            halo_.forward(communicator_, walls_.conductionTemperature);
+    }
     // The SPS viscosity's stresses, from the velocity gradient of this state.
     std::visit(
         [&](const auto& viscosity, const auto& kernel) {
             if constexpr (std::decay_t<decltype(viscosity)>::sps)
                 viscosity.stresses(particles_, cells_, kernel, walls_.viscousVelocity, f.wallsInSums(),
                                    walls_.spsStress);
+            if (std::decay_t<decltype(viscosity)>::sps && ghosts) halo_.forward(communicator_, walls_.spsStress);
         },
         f.models.viscosity, f.kernel);
     std::visit(
@@ -272,6 +318,33 @@ template <int Dim>
 void Simulation<Dim>::writeState(TimeDirectoryWriter& writer, const std::string& timeName, const StateRecord& record)
 {
     const PhaseTimer timer(phases_.output);
+    if (decomposed()) {
+        // The master writes the serial layout (fluid by id, then walls by id), with each
+        // particle's process as the field 'processor'; all processes then share one outcome.
+        std::vector<std::int32_t> owner;
+        const ParticleSet<Dim> all = gatherParticles(communicator_, particles_, &owner);
+        std::optional<std::string> failure;
+        if (communicator_.isMaster()) {
+            try {
+                StateSnapshot<Dim> state(all, time_, deltaT_, step_);
+                StateFileView& view = state.view();
+                view.writeIndex = record.writeIndex;
+                view.particlesFingerprint = record.particlesFingerprint;
+                VtpView fluid = vtpOf(all, true), walls = vtpOf(all, false);
+                fluid.integerFields.push_back({"processor", std::span(owner).subspan(0, all.fluidCount)});
+                walls.integerFields.push_back({"processor", std::span(owner).subspan(all.fluidCount)});
+                writer.write(time_, timeName, {fluid, walls, view});
+            } catch (const std::exception& e) {
+                failure = e.what();
+            }
+        }
+        if (communicator_.any(failure.has_value())) {
+            std::string message = failure.value_or("");
+            communicator_.broadcast(message, 0);
+            throw std::runtime_error(message);
+        }
+        return;
+    }
     StateSnapshot<Dim> state(particles_, time_, deltaT_, step_);
     StateFileView& view = state.view();
     view.writeIndex = record.writeIndex;
@@ -287,7 +360,7 @@ template <int Dim>
 void Simulation<Dim>::reorderParticles()
 {
     const PhaseTimer timer(phases_.neighbourSearch);
-    reordering_.compute(cells_, particles_.fluidCount, particles_.size());
+    reordering_.compute(cells_, particles_.fluid().end, particles_.size()); // the owned fluid
     reordering_.apply(particles_);
     reordering_.permute(rates_.acceleration);
     reordering_.permute(rates_.xsph);
@@ -301,6 +374,7 @@ template <int Dim>
 void Simulation<Dim>::advance(double dt)
 {
     if (reorderEvery_ > 0 && step_ % reorderEvery_ == 0) reorderParticles();
+    if (decomposed()) redistribute();
     deltaT_ = dt;
     std::visit(
         [&](auto& integrator) {
@@ -317,6 +391,7 @@ void Simulation<Dim>::advance(double dt)
     std::visit(
         [&](const auto& filter, const auto& kernel) {
             if (filter.every > 0 && step_ % filter.every == 0) {
+                if (decomposed()) refreshGhosts();
                 const PhaseTimer timer(phases_.pairLoops);
                 filter.apply(particles_, cells_, kernel, formulation_.wallsInSums(), scratch_);
             }
@@ -324,6 +399,7 @@ void Simulation<Dim>::advance(double dt)
         formulation_.models.filter, formulation_.kernel);
     shiftParticles(dt);
     dropLeavingParticles();
+    if (decomposed()) checkDisplacement();
     evaluateRates(rates_);
     checkParticles();
 }
@@ -340,6 +416,7 @@ void Simulation<Dim>::shiftParticles(double dt)
                 const PhaseTimer timer(phases_.neighbourSearch);
                 if (cells_.periodic())
                     parallelFor(particles_.fluid(), [&](std::size_t i) { cells_.wrap(particles_.position[i]); });
+                if (decomposed()) refreshGhosts();
                 buildCells();
             }
             const PhaseTimer timer(phases_.pairLoops);

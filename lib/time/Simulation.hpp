@@ -7,6 +7,8 @@
 #include "formulation/Formulation.hpp"
 #include "neighbours/CellList.hpp"
 #include "parallel/Communicator.hpp"
+#include "parallel/Decomposition.hpp"
+#include "parallel/ParticleExchange.hpp"
 #include "particles/ParticleRemoval.hpp"
 #include "particles/ParticleSet.hpp"
 #include "particles/Reordering.hpp"
@@ -98,7 +100,14 @@ public:
 
     double time() const { return time_; }
     long long step() const { return step_; }
+    // This process's particles (with a domain decomposition: its own and its ghosts).
     const ParticleSet<Dim>& particles() const { return particles_; }
+    // Every process's particles, as a serial run holds them, on the master (by id; the other
+    // processes get an empty set); the particles themselves in a serial run. Collective.
+    const ParticleSet<Dim>& allParticles();
+    const Communicator& communicator() const { return communicator_; }
+    // The decomposition's figures for the log: owned and ghost particles of each process.
+    std::string describeDecomposition();
     const PhaseSeconds& phases() const { return phases_; }
 
     // Writes the current state as the time directory `timeName`.
@@ -121,6 +130,21 @@ private:
     void shiftParticles(double dt);
     void dropLeavingParticles();
     void checkParticles() const;
+    [[noreturn]] void failEverywhere(const std::optional<std::string>& localMessage) const;
+    void failIfAny(const std::optional<std::string>& localMessage) const;
+
+    // The domain decomposition (time/SimulationParallel.cpp), with more than one process only.
+    bool decomposed() const { return communicator_.parallel(); }
+    void refuseUndecomposable(const DomainBounds& domain) const;
+    void decomposeAtStart();
+    void computeBoxes(bool fromAllParticles);
+    void redistribute();
+    void addGhosts();
+    void refreshGhosts();
+    void setCellWindow();
+    void checkDisplacement() const;
+    template <class Op>
+    void forEachStateField(Op&& op);
     void buildCells();
     double maxFluidSpeed() const;
     // Puts the walls of constant/motionProperties where they are at time t (from wallTime_).
@@ -155,6 +179,16 @@ private:
     std::optional<TimeStepChoice> fixedOver_;   // the limit a fixed deltaT exceeds, for the failure hint
     double fixedDeltaT_ = 0.0;                  // that deltaT, as system/controlDict gives it
     std::optional<TimeDirectoryWriter> writer_; // writeTime's
+    // The domain decomposition: the boxes of the processes, the moves of the last step start.
+    std::vector<Box> boxes_;
+    SplitRule splitRule_;
+    Migration migration_;
+    Halo halo_;
+    double haloWidth_ = 0.0, skin_ = 0.0;
+    std::vector<Vector<Dim>> stepStart_; // owned particles' positions after the migration
+    int balanceEvery_ = 0;
+    double balanceThreshold_ = 1.1;
+    ParticleSet<Dim> gathered_; // allParticles()'s
 };
 
 } // namespace marea

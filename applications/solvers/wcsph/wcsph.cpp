@@ -10,6 +10,8 @@
 #include "formats/StateFile.hpp"
 #include "formats/TimeName.hpp"
 #include "formulation/InitialConditions.hpp"
+#include "parallel/Communicator.hpp"
+#include "parallel/MpiSession.hpp"
 #include "particles/ParticleSetIO.hpp"
 #include "time/RunError.hpp"
 #include "time/RunTime.hpp"
@@ -36,6 +38,7 @@ struct Options {
     fs::path caseDir = ".";
     std::vector<std::string> sets;
     int threads = 0;
+    bool parallel = false;
 };
 
 template <int Dim>
@@ -121,28 +124,60 @@ int main(int argc, char** argv)
         ->allow_extra_args(false);
     app.add_option("--threads", options.threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
         ->check(wholeNumberAtLeast(1));
+    app.add_flag("--parallel", options.parallel,
+                 "run on the processes mpirun started, split as system/decomposeParDict says (docs/parallel.md)");
     app.set_version_flag("--version", MAREA_VERSION);
     if (const auto status = parseCommandLine(app, argc, argv)) return *status;
     if (options.threads > 0) omp_set_num_threads(options.threads);
 
+    // MPI only where mpirun started the process: a serial run makes no MPI call at all.
+    std::optional<MpiSession> mpi;
+    if (options.parallel || launchedByMpirun()) mpi.emplace(argc, argv);
+    const Communicator processes;
+    // The master alone prints the log (as OpenFOAM's solvers).
+    if (!processes.isMaster() && !std::freopen("/dev/null", "w", stdout)) return 3;
     printBanner();
     try {
+        if (processes.size() > 1 && !options.parallel)
+            throw InputError("", 0, "-parallel",
+                             fmt::format("wcsph was started on {} processes without -parallel: each would run the "
+                                         "whole case and write the same files",
+                                         processes.size()),
+                             fmt::format("add -parallel (mpirun -np {} wcsph -parallel), or run 'runParallel wcsph'",
+                                         processes.size()));
         OverrideMap overrides;
         for (const auto& s : options.sets) addOverride(overrides, s);
         const fs::path particlesPath = options.caseDir / "constant" / "particles.h5";
         ParticleFileData file = readParticleFile(particlesPath);
-        const CaseSetup setup = readCase(options.caseDir, file.dimension, overrides);
+        CaseSetup setup = readCase(options.caseDir, file.dimension, overrides);
+        if (options.parallel) {
+            const auto it = overrides.find(decomposeParDictName);
+            setup.decomposition = readDecomposeParDict(options.caseDir, file.dimension,
+                                                       it == overrides.end() ? std::vector<Override>{} : it->second);
+            if (setup.decomposition->subdomains != processes.size())
+                throw InputError(decomposeParDictName, setup.decomposition->subdomainsLine, "numberOfSubdomains",
+                                 fmt::format("expected {} (the processes mpirun started), got {}", processes.size(),
+                                             setup.decomposition->subdomains),
+                                 fmt::format("set 'numberOfSubdomains: {}', or start {} processes (mpirun -np {} "
+                                             "wcsph -parallel; runParallel reads the count from the file)",
+                                             processes.size(), setup.decomposition->subdomains,
+                                             setup.decomposition->subdomains));
+        }
         const std::string commandLine = commandLineOf(argc, argv);
         if (file.dimension == 3) return runCase<3>(setup, std::move(file), commandLine);
         return runCase<2>(setup, std::move(file), commandLine);
     } catch (const InputError& e) {
-        std::cerr << "\n--> marea error: " << e.what() << "\n";
+        // Bad input is found alike on every process (they read the same files): the master says it.
+        if (processes.isMaster()) std::cerr << "\n--> marea error: " << e.what() << "\n";
         return 1;
     } catch (const RunError& e) {
-        std::cerr << "\n--> marea run failed: " << e.what() << "\n";
+        // A failed run is agreed on by every process (Simulation), with one message.
+        if (processes.isMaster()) std::cerr << "\n--> marea run failed: " << e.what() << "\n";
         return 2;
     } catch (const std::exception& e) {
         std::cerr << "\n--> marea error: " << e.what() << "\n";
+        // An error of one process only (the writes agree on theirs) would leave the others waiting.
+        if (processes.parallel()) MpiSession::abort(3);
         return 3;
     }
 }

@@ -1,0 +1,298 @@
+// The domain decomposition of a Simulation (more than one process; docs/parallel.md). Each
+// process owns the particles in its box (parallel/Decomposition.hpp) and holds ghosts of the
+// others' particles within the halo of it, a kernel radius and a skin. Ownership changes only at
+// the start of a step (migration), so that the integrator's saved state and the rates stay in
+// step with the particles through the step; the ghost set is chosen then too, for the whole step,
+// and its values are refreshed from the owners before each use. A particle may move by half the
+// skin in a step; a longer move stops the run (a ghost would be missing, never silently).
+#include "formats/TimeName.hpp"
+#include "particles/GatherParticles.hpp"
+#include "time/RunError.hpp"
+#include "time/Simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace marea {
+
+namespace {
+
+constexpr double wallWeight = 0.25; // a wall particle's share of the work of a fluid one
+
+template <int Dim>
+const double* coordinates(const ParticleSet<Dim>& p)
+{
+    static_assert(sizeof(Vector<Dim>) == Dim * sizeof(double));
+    return p.position.empty() ? nullptr : p.position.front().data();
+}
+
+// The fields of a set kept where keep[i] is true.
+template <class T>
+void select(std::vector<T>& values, const std::vector<std::uint8_t>& keep)
+{
+    if (values.empty()) return;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < values.size(); ++i)
+        if (keep[i]) values[k++] = values[i];
+    values.resize(k);
+}
+
+} // namespace
+
+template <int Dim>
+template <class Op>
+void Simulation<Dim>::forEachStateField(Op&& op)
+{
+    // Every per-particle field that lives from one step to the next (the rates of the last
+    // evaluation start the next step), in one order on every process; a field is taken where
+    // any process uses it, so that the collective calls match.
+    auto visit = [&](auto&& f) {
+        forEachField(particles_, f);
+        f(rates_.acceleration);
+        f(rates_.densityRate);
+        f(rates_.xsph);
+        f(rates_.temperatureRate);
+        f(rates_.backgroundAcceleration);
+        f(walls_.viscousVelocity);
+        f(walls_.conducts);
+        f(walls_.conductionTemperature);
+        f(walls_.spsStress);
+    };
+    std::vector<bool> used;
+    visit([&](auto& field) { used.push_back(communicator_.any(!field.empty())); });
+    std::size_t k = 0;
+    visit([&](auto& field) {
+        if (used[k++]) op(field);
+    });
+}
+
+template <int Dim>
+void Simulation<Dim>::refuseUndecomposable(const DomainBounds& domain) const
+{
+    const DecompositionSettings& s = *setup_.decomposition;
+    auto refuse = [&](const std::string& problem, const std::string& hint) {
+        throw InputError(decomposeParDictName, s.subdomainsLine, "numberOfSubdomains", problem, hint);
+    };
+    for (const std::uint8_t periodic : domain.periodic)
+        if (periodic)
+            refuse("a case with periodic axes runs on one process only in this version",
+                   "run it without mpirun and -parallel");
+    if (std::holds_alternative<Verlet<Dim>>(integrator_))
+        refuse("the Verlet integrator runs on one process only in this version (its history from two steps back "
+               "does not travel with the particles yet)",
+               "use 'integrator: { type: predictorCorrector }' or symplectic in system/sphSchemes, or run serially");
+    if (setup_.control.dropLeavingParticles)
+        refuse("'particlesLeavingDomain: drop' (system/controlDict) runs on one process only in this version",
+               "remove it, or run serially");
+}
+
+template <int Dim>
+void Simulation<Dim>::computeBoxes(bool fromAllParticles)
+{
+    std::vector<double> points, weights;
+    const auto& p = particles_;
+    const IndexRange fluid = p.fluid(), walls = p.walls();
+    for (const IndexRange range : {fluid, walls})
+        for (std::size_t i = range.begin; i < range.end; ++i) {
+            points.insert(points.end(), p.position[i].data(), p.position[i].data() + Dim);
+            weights.push_back(range.begin == fluid.begin ? 1.0 : wallWeight);
+        }
+    if (fromAllParticles) {
+        // The same set on every process, whatever process owns what: the same boxes everywhere.
+        auto all = [&](const std::vector<double>& v) {
+            std::vector<std::byte> bytes(v.size() * sizeof(double));
+            std::memcpy(bytes.data(), v.data(), bytes.size());
+            const std::vector<std::byte> gathered = communicator_.allGather(bytes);
+            std::vector<double> out(gathered.size() / sizeof(double));
+            std::memcpy(out.data(), gathered.data(), gathered.size());
+            return out;
+        };
+        points = all(points);
+        weights = all(weights);
+    }
+    boxes_ = decompose(Dim, points, weights, communicator_.size(), splitRule_);
+}
+
+template <int Dim>
+void Simulation<Dim>::decomposeAtStart()
+{
+    const DecompositionSettings& s = *setup_.decomposition;
+    splitRule_.method = s.method == DecompositionMethod::rcb ? SplitMethod::rcb : SplitMethod::slabs;
+    splitRule_.cuts = s.cuts;
+    splitRule_.order = s.order;
+    balanceEvery_ = s.balanceEvery;
+    balanceThreshold_ = s.balanceThreshold;
+    skin_ = 0.5 * particles_.h;
+    haloWidth_ = formulation_.kernelRadius() + skin_;
+    // Every process read all the particles: each computes the same boxes and keeps its own.
+    computeBoxes(false);
+    std::vector<std::uint8_t> keep(particles_.size());
+    std::size_t fluid = 0;
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+        keep[i] = ownerOf(boxes_, particles_.position[i].data(), Dim) == communicator_.rank();
+        fluid += keep[i] && i < particles_.fluidCount;
+    }
+    forEachField(particles_, [&](auto& field) { select(field, keep); });
+    particles_.fluidCount = fluid;
+}
+
+template <int Dim>
+void Simulation<Dim>::addGhosts()
+{
+    auto& p = particles_;
+    halo_.plan(communicator_, boxes_, coordinates(p), Dim, p.fluidCount, p.size(), haloWidth_);
+    forEachStateField([&](auto& field) { halo_.add(communicator_, field); });
+    p.fluidCount += halo_.ghostFluid();
+    p.ghostFluid = halo_.ghostFluid();
+    p.ghostWalls = halo_.ghostWalls();
+    stepStart_.assign(p.position.begin(), p.position.begin() + static_cast<std::ptrdiff_t>(p.fluid().end));
+    stepStart_.insert(stepStart_.end(), p.position.begin() + static_cast<std::ptrdiff_t>(p.walls().begin),
+                      p.position.begin() + static_cast<std::ptrdiff_t>(p.walls().end));
+}
+
+template <int Dim>
+void Simulation<Dim>::redistribute()
+{
+    auto& p = particles_;
+    forEachStateField([&](auto& field) { halo_.strip(field); });
+    p.fluidCount -= p.ghostFluid;
+    p.ghostFluid = p.ghostWalls = 0;
+    if (balanceEvery_ > 0 && step_ > 0 && step_ % balanceEvery_ == 0) {
+        const double load = static_cast<double>(p.fluidCount) + wallWeight * static_cast<double>(p.wallCount());
+        const double mean = communicator_.sum(load) / communicator_.size();
+        if (communicator_.max(load) > balanceThreshold_ * mean) computeBoxes(true);
+    }
+    std::vector<int> destination(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) destination[i] = ownerOf(boxes_, p.position[i].data(), Dim);
+    migration_.plan(communicator_, destination, p.fluidCount);
+    forEachStateField([&](auto& field) { migration_.apply(communicator_, field); });
+    p.fluidCount = migration_.fluidCount();
+    addGhosts();
+}
+
+template <int Dim>
+void Simulation<Dim>::refreshGhosts()
+{
+    auto& p = particles_;
+    auto forward = [&](auto& field) {
+        if (communicator_.any(!field.empty())) halo_.forward(communicator_, field);
+    };
+    forward(p.position);
+    forward(p.velocity);
+    forward(p.normal);
+    forward(p.density);
+    forward(p.pressure);
+    forward(p.temperature);
+    forward(p.transportCorrection);
+    forward(walls_.viscousVelocity);
+    forward(walls_.conductionTemperature);
+}
+
+// The cells of the global grid around this process's particles, ghosts included.
+template <int Dim>
+void Simulation<Dim>::setCellWindow()
+{
+    std::array<std::int64_t, Dim> first, last;
+    first.fill(std::numeric_limits<std::int64_t>::max());
+    last.fill(0);
+    for (const Vector<Dim>& x : particles_.position)
+        for (int d = 0; d < Dim; ++d) {
+            const std::int64_t c = cells_.globalCell(x, d);
+            first[static_cast<std::size_t>(d)] = std::min(first[static_cast<std::size_t>(d)], c);
+            last[static_cast<std::size_t>(d)] = std::max(last[static_cast<std::size_t>(d)], c);
+        }
+    if (particles_.size() == 0) first.fill(0);
+    cells_.setWindow(first, last);
+}
+
+template <int Dim>
+void Simulation<Dim>::checkDisplacement() const
+{
+    const auto& p = particles_;
+    double largest = 0.0;
+    std::size_t at = 0;
+    const std::size_t ownedFluid = p.fluid().end;
+    for (std::size_t k = 0; k < stepStart_.size(); ++k) {
+        const std::size_t i = k < ownedFluid ? k : p.walls().begin + (k - ownedFluid);
+        const double moved = (p.position[i] - stepStart_[k]).norm();
+        if (moved > largest) {
+            largest = moved;
+            at = i;
+        }
+    }
+    std::optional<std::string> message;
+    if (largest > 0.5 * skin_ || !std::isfinite(largest))
+        message = fmt::format("particle {} moved {:.6g} m in the step from time {:.9g}, more than half the skin "
+                              "of the processes' halo ({:.6g} m): a neighbour on another process could be missed\n"
+                              "    hint: lower maxCo (or deltaT) in system/controlDict",
+                              p.id[at], largest, time_, 0.5 * skin_);
+    failIfAny(message);
+}
+
+template <int Dim>
+const ParticleSet<Dim>& Simulation<Dim>::allParticles()
+{
+    if (!decomposed()) return particles_;
+    gathered_ = gatherParticles(communicator_, particles_);
+    return gathered_;
+}
+
+template <int Dim>
+std::string Simulation<Dim>::describeDecomposition()
+{
+    if (!decomposed()) return {};
+    const auto& p = particles_;
+    const std::vector<long long> mine{static_cast<long long>(p.fluid().size()),
+                                      static_cast<long long>(p.walls().size()),
+                                      static_cast<long long>(p.ghostFluid + p.ghostWalls)};
+    std::vector<std::byte> bytes(sizeof(long long) * mine.size());
+    std::memcpy(bytes.data(), mine.data(), bytes.size());
+    const std::vector<std::byte> all = communicator_.allGather(bytes);
+    std::vector<long long> counts(all.size() / sizeof(long long));
+    std::memcpy(counts.data(), all.data(), all.size());
+    const DecompositionSettings& s = *setup_.decomposition;
+    const char* method = s.method == DecompositionMethod::rcb      ? "rcb"
+                         : s.method == DecompositionMethod::simple ? "simple"
+                                                                   : "hierarchical";
+    std::string text = fmt::format(
+        "Processes   : {} ({}{})\n", communicator_.size(), method,
+        balanceEvery_ > 0 ? fmt::format(", balance every {} steps above {:.3g}", balanceEvery_, balanceThreshold_)
+                          : std::string());
+    double largest = 0.0, total = 0.0;
+    for (int r = 0; r < communicator_.size(); ++r) {
+        const long long* c = counts.data() + 3 * r;
+        const double load = static_cast<double>(c[0]) + wallWeight * static_cast<double>(c[1]);
+        largest = std::max(largest, load);
+        total += load;
+        text += fmt::format("  processor{}: {} fluid, {} wall, {} ghosts\n", r, c[0], c[1], c[2]);
+    }
+    text += fmt::format("  imbalance (largest load / mean): {:.3f}\n", largest / (total / communicator_.size()));
+    return text;
+}
+
+// The members of this file (Simulation.cpp instantiates the class).
+template void Simulation<2>::refuseUndecomposable(const DomainBounds&) const;
+template void Simulation<2>::computeBoxes(bool);
+template void Simulation<2>::decomposeAtStart();
+template void Simulation<2>::addGhosts();
+template void Simulation<2>::redistribute();
+template void Simulation<2>::refreshGhosts();
+template void Simulation<2>::setCellWindow();
+template void Simulation<2>::checkDisplacement() const;
+template const ParticleSet<2>& Simulation<2>::allParticles();
+template std::string Simulation<2>::describeDecomposition();
+template void Simulation<3>::refuseUndecomposable(const DomainBounds&) const;
+template void Simulation<3>::computeBoxes(bool);
+template void Simulation<3>::decomposeAtStart();
+template void Simulation<3>::addGhosts();
+template void Simulation<3>::redistribute();
+template void Simulation<3>::refreshGhosts();
+template void Simulation<3>::setCellWindow();
+template void Simulation<3>::checkDisplacement() const;
+template const ParticleSet<3>& Simulation<3>::allParticles();
+template std::string Simulation<3>::describeDecomposition();
+
+} // namespace marea
