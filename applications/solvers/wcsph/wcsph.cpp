@@ -139,7 +139,7 @@ int main(int argc, char** argv)
     printBanner();
     try {
         if (processes.size() > 1 && !options.parallel)
-            throw InputError("", 0, "-parallel",
+            throw InputError("command line", 0, "-parallel",
                              fmt::format("wcsph was started on {} processes without -parallel: each would run the "
                                          "whole case and write the same files",
                                          processes.size()),

@@ -1,0 +1,135 @@
+"""MPI domain decomposition (docs/parallel.md): `mpirun -np N wcsph -parallel` gives the serial
+run's state.h5 bit for bit (sorted by id: every dataset, time and step), for any process count
+and split, and a run restarts on any process count.
+  damBreak  the dam break at dx = 0.01 (20,000 fluid and 3,200 wall particles) to 0.05 s: np 2
+            (rcb), np 3 (rcb, re-split every 5 steps), np 2 (hierarchical, cut along y); the
+            surge front's .dat file and the .vtp's points and 'processor' field too
+  restart   serial to 0.0125 s, np 2 to 0.0375 s, serial to 0.05 s against the run straight through
+  cavity    the Re = 100 cavity at 20 x 20 (transport velocity, summation density, generalised walls,
+            the lid) and heatConductionWalls (mirrored wall temperature): np 2 and np 3
+  errors    np 2 without -parallel, and numberOfSubdomains other than np: exit status 1, one message
+The argument picks one; ctest runs each as its own test (label mpi, one at a time)."""
+import os
+import sys
+
+import numpy as np
+from mareaCase import check, prepare, read_state, read_vtp, resize_cavity, run, set_dx, time_directories
+import subprocess
+
+MPIEXEC = os.environ.get("MAREA_MPIEXEC", "mpirun")
+ENV = dict(os.environ, OMP_NUM_THREADS="1")
+if os.geteuid() == 0:  # CI runs as root, which OpenMPI refuses unless told
+    ENV.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
+def run_parallel(case, processes, *args, expect=0, decomposition=None):
+    """wcsph on `processes` processes (system/decomposeParDict written from decomposition)."""
+    if decomposition is not None:
+        with open(f"{case}/system/decomposeParDict", "w") as f:
+            f.write(decomposition)
+    command = [MPIEXEC, "--oversubscribe", "-np", str(processes), os.path.join(os.environ["MAREA_BIN"], "wcsph"),
+               "-case", case, *args]
+    result = subprocess.run(command, capture_output=True, text=True, timeout=600, env=ENV)
+    with open(f"{case}/log.wcsph.np{processes}", "w") as log:
+        log.write(result.stdout + result.stderr)
+    if result.returncode != expect:
+        print(result.stdout[-3000:], result.stderr[-3000:])
+        raise AssertionError(f"mpirun -np {processes} wcsph exited {result.returncode}, expected {expect}")
+    return result.stdout + result.stderr
+
+
+def rcb(processes, extra=""):
+    return f"numberOfSubdomains: {processes}\nmethod: rcb\n{extra}"
+
+
+def same_state(serial, parallel, time, label):
+    a = read_state(f"{serial}/{time}/state.h5")
+    b = read_state(f"{parallel}/{time}/state.h5")
+    order_a, order_b = np.argsort(a["id"], kind="stable"), np.argsort(b["id"], kind="stable")
+    n = len(a["id"])
+    differ = []
+    for key in sorted(a):
+        x, y = np.asarray(a[key]), np.asarray(b.get(key))
+        if x.ndim and x.shape[0] == n:
+            x, y = x[order_a], y[order_b]
+        if x.shape != y.shape or not np.array_equal(x, y):
+            differ.append(key)
+    check(not differ, f"{label}: state.h5 at t = {time} ({n} particles, step {a['step']}) equals the serial run's "
+                      f"bit for bit" + (f"; these differ: {', '.join(differ)}" if differ else ""))
+
+
+def case_copy(name, tutorial, edit):
+    case = prepare(tutorial, name)
+    edit(case)
+    run("genParticles", case)
+    return case
+
+
+def dam_break(case):
+    set_dx(case, 0.01)
+
+
+END = ["-set", "controlDict/endTime=0.05", "-set", "controlDict/writeInterval=0.0125"]
+
+
+def test_dam_break():
+    serial = case_copy("parallelSerial", "tutorials/damBreak", dam_break)
+    run("wcsph", serial, *END)
+    times = time_directories(serial)
+    for name, processes, decomposition in (
+            ("parallelRcb2", 2, rcb(2)),
+            ("parallelRcb3Balance", 3, rcb(3, "balance: { every: 5, threshold: 1.0 }\n")),
+            ("parallelHierarchical2", 2, "numberOfSubdomains: 2\nmethod: hierarchical\ncoeffs: { n: (1 2), order: yx }\n")):
+        case = case_copy(name, "tutorials/damBreak", dam_break)
+        log = run_parallel(case, processes, "-parallel", *END, decomposition=decomposition)
+        check(f"Processes   : {processes}" in log, f"{name}: the log names the {processes} processes")
+        check(time_directories(case) == times, f"{name}: the same write times {times}")
+        for t in times:
+            same_state(serial, case, t, name)
+        front = [open(f"{c}/postProcessing/front/0/front.dat").read() for c in (serial, case)]
+        check(front[0] == front[1], f"{name}: postProcessing/front/0/front.dat is the serial run's")
+        points, arrays, _ = read_vtp(f"{case}/{times[-1]}/fluid.vtp")
+        owners = sorted(set(arrays["processor"].tolist()))
+        check(len(points) == 20000 and owners == list(range(processes)),
+              f"{name}: fluid.vtp holds {len(points)} points (20000) of processors {owners}")
+
+
+def test_restart():
+    straight = case_copy("parallelStraight", "tutorials/damBreak", dam_break)
+    run("wcsph", straight, *END)
+    case = case_copy("parallelRestart", "tutorials/damBreak", dam_break)
+    interval = ["-set", "controlDict/writeInterval=0.0125"]
+    run("wcsph", case, "-set", "controlDict/endTime=0.0125", *interval)
+    log = run_parallel(case, 2, "-parallel", "-set", "controlDict/endTime=0.0375", *interval, decomposition=rcb(2))
+    check("Restarting from" in log, "np 2 restarts from the serial run's 0.0125")
+    log = run("wcsph", case, *END)
+    check("Restarting from" in log, "the serial run restarts from np 2's 0.0375")
+    for t in time_directories(straight):
+        same_state(straight, case, t, "serial -> np 2 -> serial")
+
+
+def test_cavity():
+    for tutorial, name, edit, end in (
+            ("tutorials/shearDrivenCavityRe100", "parallelCavity", lambda case: resize_cavity(case, 20), "0.004"),
+            ("tutorials/heatConductionWalls", "parallelHeatWalls", lambda case: None, "0.05")):
+        args = ["-set", f"controlDict/endTime={end}", "-set", f"controlDict/writeInterval={end}"]
+        serial = case_copy(name, tutorial, edit)
+        run("wcsph", serial, *args)
+        last = time_directories(serial)[-1]
+        for processes in (2, 3):
+            case = case_copy(f"{name}{processes}", tutorial, edit)
+            run_parallel(case, processes, "-parallel", *args, decomposition=rcb(processes))
+            same_state(serial, case, last, f"{name} np {processes}")
+
+
+def test_errors():
+    case = case_copy("parallelErrors", "tutorials/damBreak", lambda case: None)
+    log = run_parallel(case, 2, expect=1)
+    check(log.count("--> marea error") == 1 and "started on 2 processes without -parallel" in log,
+          "np 2 without -parallel: exit 1, one message")
+    log = run_parallel(case, 2, "-parallel", expect=1, decomposition=rcb(3))
+    check(log.count("--> marea error") == 1 and "system/decomposeParDict:1: key 'numberOfSubdomains': expected 2 "
+          "(the processes mpirun started), got 3" in log, "numberOfSubdomains 3 on np 2: exit 1, file, line and key")
+
+
+{"damBreak": test_dam_break, "restart": test_restart, "cavity": test_cavity, "errors": test_errors}[sys.argv[1]]()
