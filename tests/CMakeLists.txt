@@ -12,7 +12,7 @@ function(marea_add_unit_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core case formats geometry particles neighbours sph formulation time functionObjects)
+foreach(module core case formats geometry parallel particles neighbours sph formulation time functionObjects)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/unit/${module}/CMakeLists.txt")
     add_subdirectory(unit/${module})
   endif()

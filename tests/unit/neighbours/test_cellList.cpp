@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <random>
 
@@ -271,4 +272,68 @@ TEST(CellList, SameOrderOnOneTwoAndThreeThreads)
             CellList<2> cells(Vector<2>::Zero(), Vector<2>::Ones(), 0.1);
             EXPECT_EQ(cells.build(x), std::optional<std::size_t>(1700)) << threads << " threads";
         });
+}
+
+// A process of a domain decomposition lists a window of the global grid holding its particles
+// and their ghosts (every particle within the radius and more of its own): the neighbours of
+// each of its own particles come in the serial list's order, by id, whatever the indices.
+template <int Dim>
+void windowGivesTheSerialOrder()
+{
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> coordinate(0.0, 1.0);
+    std::vector<Vector<Dim>> x(Dim == 2 ? 3000 : 4000);
+    std::vector<std::int64_t> id(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        for (int d = 0; d < Dim; ++d) x[i][d] = coordinate(rng);
+        id[i] = static_cast<std::int64_t>(i);
+    }
+    const double radius = 0.07;
+    CellList<Dim> serial(Vector<Dim>::Zero(), Vector<Dim>::Ones(), radius, {}, 2);
+    ASSERT_FALSE(serial.build(x, &id));
+    // "Own" the particles with x < 0.4; keep those and every particle within 1.5 radii, reversed.
+    std::vector<Vector<Dim>> local;
+    std::vector<std::int64_t> localId;
+    for (std::size_t k = x.size(); k-- > 0;)
+        if (x[k][0] < 0.4 + 1.5 * radius) {
+            local.push_back(x[k]);
+            localId.push_back(id[k]);
+        }
+    CellList<Dim> windowed(Vector<Dim>::Zero(), Vector<Dim>::Ones(), radius, {}, 2);
+    std::array<std::int64_t, Dim> first, last;
+    first.fill(std::numeric_limits<std::int64_t>::max());
+    last.fill(0);
+    for (const auto& p : local)
+        for (int d = 0; d < Dim; ++d) {
+            first[static_cast<std::size_t>(d)] =
+                std::min(first[static_cast<std::size_t>(d)], windowed.globalCell(p, d));
+            last[static_cast<std::size_t>(d)] = std::max(last[static_cast<std::size_t>(d)], windowed.globalCell(p, d));
+        }
+    windowed.setWindow(first, last);
+    ASSERT_LT(windowed.cellCount(), serial.cellCount());
+    ASSERT_FALSE(windowed.build(local, &localId));
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        if (x[i][0] >= 0.4) continue;
+        std::vector<std::int64_t> a, b;
+        std::vector<double> ra, rb;
+        serial.forEachNeighbour(x[i], [&](std::size_t j, const Vector<Dim>&, double r) {
+            a.push_back(id[j]);
+            ra.push_back(r);
+        });
+        windowed.forEachNeighbour(x[i], [&](std::size_t j, const Vector<Dim>&, double r) {
+            b.push_back(localId[j]);
+            rb.push_back(r);
+        });
+        ASSERT_EQ(a, b) << "particle " << i;
+        ASSERT_EQ(ra, rb) << "particle " << i;
+    }
+}
+
+TEST(CellList, WindowGivesTheSerialOrder2D)
+{
+    windowGivesTheSerialOrder<2>();
+}
+TEST(CellList, WindowGivesTheSerialOrder3D)
+{
+    windowGivesTheSerialOrder<3>();
 }

@@ -1,0 +1,1 @@
+marea_add_unit_test(test_decomposition test_decomposition.cpp)
