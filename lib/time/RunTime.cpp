@@ -146,7 +146,10 @@ void RunTime<Dim>::step()
         report(dt);
     }
     if (writeNow) write();
-    if (processes.any(StopSignals::requested())) stopReason_ = StopSignals::signal() == SIGINT ? "SIGINT" : "SIGTERM";
+    if (processes.any(StopSignals::requested())) {
+        const int number = StopSignals::signal();
+        stopReason_ = number == SIGINT ? "SIGINT" : number == SIGUSR1 ? "SIGUSR1" : "SIGTERM";
+    }
     if (control_.runTimeModifiable) {
         std::optional<ControlSettings> changed;
         if (master()) changed = watcher_.poll(clock, log_);

@@ -9,7 +9,7 @@ namespace marea {
 namespace {
 std::atomic<int> received{0};
 using Handler = void (*)(int);
-Handler previousInt = SIG_DFL, previousTerm = SIG_DFL;
+Handler previousInt = SIG_DFL, previousTerm = SIG_DFL, previousUsr1 = SIG_DFL;
 
 extern "C" void onStopSignal(int number)
 {
@@ -22,12 +22,14 @@ StopSignals::StopSignals()
     received = 0;
     previousInt = std::signal(SIGINT, onStopSignal);
     previousTerm = std::signal(SIGTERM, onStopSignal);
+    previousUsr1 = std::signal(SIGUSR1, onStopSignal);
 }
 
 StopSignals::~StopSignals()
 {
     std::signal(SIGINT, previousInt);
     std::signal(SIGTERM, previousTerm);
+    std::signal(SIGUSR1, previousUsr1);
 }
 
 bool StopSignals::requested()

@@ -1,8 +1,9 @@
 #pragma once
-// SIGINT and SIGTERM during a run: the first asks the time loop to finish its step, write
-// the current time and end normally; a second one ends the process at once (the time
+// SIGINT, SIGTERM and SIGUSR1 during a run: the first asks the time loop to finish its step,
+// write the current time and end normally; a second one ends the process at once (the time
 // directory being written, if any, is only ever a hidden temporary, so nothing half-written
-// is left under a time name).
+// is left under a time name). SIGUSR1 is for parallel runs: mpirun passes it on to every
+// process and waits, where it follows a SIGTERM with SIGKILL about a second later.
 namespace marea {
 
 class StopSignals {
