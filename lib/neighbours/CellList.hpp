@@ -11,7 +11,9 @@
 // the cells around its own particles and their ghosts. A particle's cell is found from the global
 // grid's origin and spacing and then offset, so every process puts a particle in the cell the
 // serial run does, and a query visits the same cells in the same order: the neighbour sums come
-// out bit for bit as in serial.
+// out bit for bit as in serial. Along a periodic axis such a list is unwrapped (unwrap()): the
+// ghosts include the periodic images of particles, at x + shift as the serial query computes it,
+// in the cells of the owner's cell plus a period's cells, so the window runs past the grid.
 #include "core/Vector.hpp"
 
 #include <omp.h>
@@ -61,15 +63,40 @@ public:
     // particle outside them is outside the grid for build(). Not along a periodic axis.
     void setWindow(const std::array<std::int64_t, Dim>& first, const std::array<std::int64_t, Dim>& last)
     {
-        if (anyPeriodic_) throw std::invalid_argument("a window of the cells along a periodic axis");
+        if (anyPeriodic_ && !unwrapped_) throw std::invalid_argument("a window of the cells along a periodic axis");
         cellCount_ = 1;
         for (int d = 0; d < Dim; ++d) {
-            offset_[d] = std::clamp<std::int64_t>(first[static_cast<std::size_t>(d)], 0, cells_[d] - 1);
-            window_[d] =
-                std::clamp<std::int64_t>(last[static_cast<std::size_t>(d)], offset_[d], cells_[d] - 1) - offset_[d] + 1;
+            // Along an unwrapped periodic axis the images lie in cells past either end of the grid.
+            const std::int64_t from = first[static_cast<std::size_t>(d)], to = last[static_cast<std::size_t>(d)];
+            const std::int64_t lo = periodic_[d] ? from : 0, hi = periodic_[d] ? std::max(from, to) : cells_[d] - 1;
+            offset_[d] = std::clamp<std::int64_t>(first[static_cast<std::size_t>(d)], lo, hi);
+            window_[d] = std::clamp<std::int64_t>(last[static_cast<std::size_t>(d)], offset_[d], hi) - offset_[d] + 1;
             cellCount_ *= window_[d];
         }
+        if (cellCount_ >= static_cast<std::int64_t>(std::numeric_limits<std::uint32_t>::max()))
+            throw std::invalid_argument("a process's window holds more than 4e9 cells of the neighbour search");
         cellStart_.assign(static_cast<std::size_t>(cellCount_) + 1, 0);
+    }
+
+    // From now on the periodic axes are not wrapped by the queries: the caller provides the
+    // periodic images as particles (a domain decomposition's ghosts) and their cells (build with
+    // cells). periodic() is then false; wrap() still brings points back into the domain.
+    void unwrap() { unwrapped_ = anyPeriodic_; }
+    bool hasPeriodicAxes() const { return anyPeriodic_; }
+    bool isPeriodic(int d) const { return periodic_[static_cast<std::size_t>(d)]; }
+    std::int64_t cellsAlong(int d) const { return cells_[d]; }
+    double period(int d) const { return period_[d]; }
+
+    // The global cell of a point as build() finds it (unclamped), or nullopt outside the grid.
+    std::optional<std::array<std::int64_t, Dim>> cellOf(const Vector<Dim>& p) const
+    {
+        std::array<std::int64_t, Dim> c;
+        for (int d = 0; d < Dim; ++d) {
+            const double s = (p[d] - lower_[d]) * invCell_[d];
+            if (!(s >= 0.0) || s >= static_cast<double>(cells_[d])) return std::nullopt; // also catches NaN
+            c[static_cast<std::size_t>(d)] = static_cast<std::int64_t>(s);
+        }
+        return c;
     }
 
     // The global cell of a point along axis d (clamped to the grid), as the queries find it.
@@ -85,7 +112,10 @@ public:
     // With ids, the particles of a cell are in id order, so every neighbour sum is taken in an
     // order fixed by cell and id: the same whatever the array order (reordering) and, with a
     // domain decomposition, whatever the process owns a particle. Without, in index order.
-    std::optional<std::size_t> build(const std::vector<Vector<Dim>>& x, const std::vector<std::int64_t>* ids = nullptr)
+    // With givenCells, particle i is in the global cell givenCells[i] (the window's), not the one of x[i]:
+    // a periodic image's (see unwrap()).
+    std::optional<std::size_t> build(const std::vector<Vector<Dim>>& x, const std::vector<std::int64_t>* ids = nullptr,
+                                     const std::vector<std::array<std::int64_t, Dim>>* givenCells = nullptr)
     {
         positions_ = &x;
         const std::size_t n = x.size();
@@ -97,7 +127,7 @@ public:
 #pragma omp parallel for schedule(static) reduction(min : firstOutside)
         for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
             const std::size_t i = static_cast<std::size_t>(ii);
-            const auto c = cellIndex(x[i]);
+            const auto c = givenCells ? windowIndex((*givenCells)[i]) : cellIndex(x[i]);
             if (c)
                 cellOf_[i] = static_cast<std::uint32_t>(*c);
             else
@@ -145,7 +175,7 @@ public:
     {
         std::int64_t c[Dim];
         for (int d = 0; d < Dim; ++d) c[d] = globalCell(point, d);
-        if (anyPeriodic_) {
+        if (anyPeriodic_ && !unwrapped_) {
             forEachPeriodicCell(c, f);
             return;
         }
@@ -215,9 +245,10 @@ public:
         }
     }
 
+    // Do the queries hand shifts (periodic axes, not unwrapped)?
     bool periodic() const
     {
-        return anyPeriodic_;
+        return anyPeriodic_ && !unwrapped_;
     }
     // Particle indices in cell order, from the last build: the order that keeps neighbours
     // close in memory.
@@ -326,6 +357,18 @@ private:
         }
     }
 
+    std::optional<std::int64_t> windowIndex(const std::array<std::int64_t, Dim>& global) const
+    {
+        std::int64_t index = 0, stride = 1;
+        for (int d = 0; d < Dim; ++d) {
+            const std::int64_t k = global[static_cast<std::size_t>(d)] - offset_[d];
+            if (k < 0 || k >= window_[d]) return std::nullopt;
+            index += k * stride;
+            stride *= window_[d];
+        }
+        return index;
+    }
+
     std::optional<std::int64_t> cellIndex(const Vector<Dim>& p) const
     {
         std::int64_t index = 0, stride = 1;
@@ -346,6 +389,7 @@ private:
     double radius_, radius2_;
     const std::vector<Vector<Dim>>* positions_ = nullptr;
     bool anyPeriodic_ = false;
+    bool unwrapped_ = false;
     double invCell_[Dim];
     double period_[Dim];
     std::int64_t cells_[Dim];  // of the global grid

@@ -8,11 +8,12 @@
 //              process's box go to the process whose box holds them. The new order is
 //              [kept fluid | arrived fluid | kept walls | arrived walls], arrivals by source rank.
 //   Halo       then the ghosts: each owned particle within the halo of another process's box is
-//              copied there. add() makes the ghost slots; forward() refreshes them from the owners
+//              copied there (and, along periodic axes, its images, to any process, itself
+//              included). add() makes the ghost slots; forward() refreshes them from the owners
 //              (after an update of the owned particles within the step); strip() drops them.
+//              The caller moves the images to their place after each forward of the positions.
 // Every pair sum is then a gather over the owned particles: no process ever sums into a ghost.
 #include "parallel/Communicator.hpp"
-#include "parallel/Decomposition.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -140,29 +141,31 @@ private:
 
 class Halo {
 public:
-    // The ghosts of a layout without ghosts (ownedFluid fluid particles, then the walls), for
-    // particles at points (dimension coordinates each, particle after particle): each goes to
-    // every other process whose box it lies within `halo` of.
-    void plan(const Communicator& comm, const std::vector<Box>& boxes, const double* points, int dimension,
-              std::size_t ownedFluid, std::size_t owned, double halo)
+    // One ghost to send: the owned particle's index in the layout without ghosts, and which
+    // periodic image of it (imageCode: 0 the particle itself; see PeriodicImage in time/).
+    struct Send {
+        std::uint32_t index;
+        std::uint8_t image;
+    };
+
+    // The ghosts of a layout without ghosts (ownedFluid fluid particles, then the walls up to
+    // owned): fluidTo[r] and wallsTo[r] go to process r.
+    void plan(const Communicator& comm, const std::vector<std::vector<Send>>& fluidTo,
+              const std::vector<std::vector<Send>>& wallsTo, std::size_t ownedFluid, std::size_t owned)
     {
         const std::size_t ranks = static_cast<std::size_t>(comm.size());
-        const int me = comm.rank();
-        std::vector<std::vector<std::uint32_t>> fluidTo(ranks), wallsTo(ranks);
-        for (std::size_t i = 0; i < owned; ++i) {
-            const double* x = points + i * static_cast<std::size_t>(dimension);
-            for (std::size_t r = 0; r < ranks; ++r)
-                if (static_cast<int>(r) != me && boxes[r].near(x, dimension, halo))
-                    (i < ownedFluid ? fluidTo : wallsTo)[r].push_back(static_cast<std::uint32_t>(i));
-        }
         std::vector<std::size_t> sendFluid(ranks), sendWalls(ranks);
+        std::vector<std::uint8_t> images;
         sendBefore_.clear();
         sendItems_.assign(ranks, 0);
         for (std::size_t r = 0; r < ranks; ++r) {
             sendFluid[r] = fluidTo[r].size();
             sendWalls[r] = wallsTo[r].size();
-            sendBefore_.insert(sendBefore_.end(), fluidTo[r].begin(), fluidTo[r].end());
-            sendBefore_.insert(sendBefore_.end(), wallsTo[r].begin(), wallsTo[r].end());
+            for (const auto* list : {&fluidTo[r], &wallsTo[r]})
+                for (const Send& item : *list) {
+                    sendBefore_.push_back(item.index);
+                    images.push_back(item.image);
+                }
             sendItems_[r] = sendFluid[r] + sendWalls[r];
         }
         receiveFluid_ = comm.exchangeCounts(sendFluid);
@@ -188,7 +191,22 @@ public:
                 slots_.push_back(static_cast<std::uint32_t>(fluidSlot++));
             for (std::size_t k = 0; k < receiveWalls_[r]; ++k) slots_.push_back(static_cast<std::uint32_t>(wallSlot++));
         }
+        std::vector<std::uint8_t> arrived = detail::exchanged<std::uint8_t>(
+            comm,
+            std::vector<std::byte>(reinterpret_cast<const std::byte*>(images.data()),
+                                   reinterpret_cast<const std::byte*>(images.data() + images.size())),
+            sendItems_, receiveItems_);
+        images_.clear();
+        for (std::size_t k = 0; k < arrived.size(); ++k)
+            if (arrived[k] != 0) images_.push_back({slots_[k], arrived[k]});
     }
+
+    // The ghosts that are periodic images: (slot, imageCode).
+    struct Image {
+        std::uint32_t slot;
+        std::uint8_t image;
+    };
+    const std::vector<Image>& images() const { return images_; }
 
     std::size_t ghostFluid() const { return ghostFluid_; }
     std::size_t ghostWalls() const { return ghostWalls_; }
@@ -223,6 +241,7 @@ public:
 
 private:
     std::vector<std::uint32_t> sendBefore_, sendAfter_, slots_;
+    std::vector<Image> images_;
     std::vector<std::size_t> sendItems_, receiveItems_, receiveFluid_, receiveWalls_;
     std::size_t ownedFluid_ = 0, ownedWalls_ = 0, ghostFluid_ = 0, ghostWalls_ = 0;
 };

@@ -167,8 +167,11 @@ void Simulation<Dim>::updatePressure()
 template <int Dim>
 void Simulation<Dim>::buildCells()
 {
-    if (decomposed()) setCellWindow();
-    const auto outside = cells_.build(particles_.position, &particles_.id);
+    std::optional<std::size_t> outside;
+    if (!decomposed())
+        outside = cells_.build(particles_.position, &particles_.id);
+    else if (outside = setCellWindow(); !outside)
+        outside = cells_.build(particles_.position, &particles_.id, &cellCoordinates_);
     if (!communicator_.any(outside.has_value())) return;
     checkParticles(); // names the fluid particle that left
     std::optional<std::string> message;
@@ -250,7 +253,7 @@ void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
 {
     {
         const PhaseTimer timer(phases_.neighbourSearch);
-        if (cells_.periodic())
+        if (cells_.hasPeriodicAxes())
             parallelFor(particles_.fluid(), [&](std::size_t i) { cells_.wrap(particles_.position[i]); });
         if (decomposed()) refreshGhosts();
         buildCells();
@@ -414,7 +417,7 @@ void Simulation<Dim>::shiftParticles(double dt)
             if (!shifting.on()) return;
             {
                 const PhaseTimer timer(phases_.neighbourSearch);
-                if (cells_.periodic())
+                if (cells_.hasPeriodicAxes())
                     parallelFor(particles_.fluid(), [&](std::size_t i) { cells_.wrap(particles_.position[i]); });
                 if (decomposed()) refreshGhosts();
                 buildCells();

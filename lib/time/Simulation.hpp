@@ -141,7 +141,8 @@ private:
     void redistribute();
     void addGhosts();
     void refreshGhosts();
-    void setCellWindow();
+    std::optional<std::size_t> setCellWindow();
+    void placeImages();
     void checkDisplacement() const;
     template <class Op>
     void forEachStateField(Op&& op);
@@ -185,7 +186,8 @@ private:
     Migration migration_;
     Halo halo_;
     double haloWidth_ = 0.0, skin_ = 0.0;
-    std::vector<Vector<Dim>> stepStart_; // owned particles' positions after the migration
+    std::vector<Vector<Dim>> stepStart_;                         // owned particles' positions after the migration
+    std::vector<std::array<std::int64_t, Dim>> cellCoordinates_; // each particle's global cell
     int balanceEvery_ = 0;
     double balanceThreshold_ = 1.1;
     ParticleSet<Dim> gathered_; // allParticles()'s

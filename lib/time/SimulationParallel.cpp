@@ -76,10 +76,7 @@ void Simulation<Dim>::refuseUndecomposable(const DomainBounds& domain) const
     auto refuse = [&](const std::string& problem, const std::string& hint) {
         throw InputError(decomposeParDictName, s.subdomainsLine, "numberOfSubdomains", problem, hint);
     };
-    for (const std::uint8_t periodic : domain.periodic)
-        if (periodic)
-            refuse("a case with periodic axes runs on one process only in this version",
-                   "run it without mpirun and -parallel");
+    (void)domain;
     if (std::holds_alternative<Verlet<Dim>>(integrator_))
         refuse("the Verlet integrator runs on one process only in this version (its history from two steps back "
                "does not travel with the particles yet)",
@@ -125,6 +122,7 @@ void Simulation<Dim>::decomposeAtStart()
     splitRule_.order = s.order;
     balanceEvery_ = s.balanceEvery;
     balanceThreshold_ = s.balanceThreshold;
+    cells_.unwrap(); // the periodic images are ghosts
     skin_ = 0.5 * particles_.h;
     haloWidth_ = formulation_.kernelRadius() + skin_;
     // Every process read all the particles: each computes the same boxes and keeps its own.
@@ -139,12 +137,89 @@ void Simulation<Dim>::decomposeAtStart()
     particles_.fluidCount = fluid;
 }
 
+// A periodic image: the shift of each axis in periods (-1, 0, 1), coded in one byte for the halo
+// (0: no shift; else 1 + the shifts as base-3 digits).
+template <int Dim>
+struct PeriodicImage {
+    std::array<int, Dim> shift{};
+
+    std::uint8_t code() const
+    {
+        int c = 0, weight = 1;
+        bool any = false;
+        for (int d = 0; d < Dim; ++d) {
+            c += (shift[static_cast<std::size_t>(d)] + 1) * weight;
+            weight *= 3;
+            any = any || shift[static_cast<std::size_t>(d)] != 0;
+        }
+        return any ? static_cast<std::uint8_t>(1 + c) : 0;
+    }
+    static PeriodicImage of(std::uint8_t code)
+    {
+        PeriodicImage m;
+        int c = code - 1;
+        for (int d = 0; d < Dim; ++d) {
+            m.shift[static_cast<std::size_t>(d)] = c % 3 - 1;
+            c /= 3;
+        }
+        return m;
+    }
+    // x moved by the shift as the serial cell list's query moves a neighbour: x + (+-period).
+    Vector<Dim> moved(Vector<Dim> x, const CellList<Dim>& cells) const
+    {
+        for (int d = 0; d < Dim; ++d)
+            if (const int k = shift[static_cast<std::size_t>(d)])
+                x[d] = x[d] + (k > 0 ? cells.period(d) : -cells.period(d));
+        return x;
+    }
+};
+
+// Every image of a point along the periodic axes (the point itself first).
+template <int Dim>
+std::vector<PeriodicImage<Dim>> periodicImages(const CellList<Dim>& cells)
+{
+    std::vector<PeriodicImage<Dim>> images(1);
+    for (int d = 0; d < Dim; ++d) {
+        if (!cells.isPeriodic(d)) continue;
+        const std::size_t n = images.size();
+        for (const int k : {-1, 1})
+            for (std::size_t m = 0; m < n; ++m) {
+                PeriodicImage<Dim> image = images[m];
+                image.shift[static_cast<std::size_t>(d)] = k;
+                images.push_back(image);
+            }
+    }
+    return images;
+}
+
 template <int Dim>
 void Simulation<Dim>::addGhosts()
 {
     auto& p = particles_;
-    halo_.plan(communicator_, boxes_, coordinates(p), Dim, p.fluidCount, p.size(), haloWidth_);
+    // Each owned particle (or image) within the halo of another process's part of the domain;
+    // an image may also be a ghost of this process itself.
+    const std::size_t ranks = static_cast<std::size_t>(communicator_.size());
+    std::vector<Box> parts = boxes_;
+    for (Box& b : parts)
+        for (int d = 0; d < Dim; ++d) {
+            const std::size_t k = static_cast<std::size_t>(d);
+            b.lower[k] = std::max(b.lower[k], domainMin_[d]);
+            b.upper[k] = std::min(b.upper[k], domainMax_[d]);
+        }
+    const std::vector<PeriodicImage<Dim>> images = periodicImages(cells_);
+    std::vector<std::vector<Halo::Send>> fluidTo(ranks), wallsTo(ranks);
+    for (std::size_t i = 0; i < p.size(); ++i)
+        for (const PeriodicImage<Dim>& image : images) {
+            const Vector<Dim> x = image.moved(p.position[i], cells_);
+            const std::uint8_t code = image.code();
+            for (std::size_t r = 0; r < ranks; ++r)
+                if ((code != 0 || static_cast<int>(r) != communicator_.rank()) &&
+                    parts[r].near(x.data(), Dim, haloWidth_))
+                    (i < p.fluidCount ? fluidTo : wallsTo)[r].push_back({static_cast<std::uint32_t>(i), code});
+        }
+    halo_.plan(communicator_, fluidTo, wallsTo, p.fluidCount, p.size());
     forEachStateField([&](auto& field) { halo_.add(communicator_, field); });
+    placeImages();
     p.fluidCount += halo_.ghostFluid();
     p.ghostFluid = halo_.ghostFluid();
     p.ghostWalls = halo_.ghostWalls();
@@ -173,6 +248,15 @@ void Simulation<Dim>::redistribute()
     addGhosts();
 }
 
+// The ghosts that are periodic images, moved from their owner's position to the image's.
+template <int Dim>
+void Simulation<Dim>::placeImages()
+{
+    for (const Halo::Image& image : halo_.images())
+        particles_.position[image.slot] =
+            PeriodicImage<Dim>::of(image.image).moved(particles_.position[image.slot], cells_);
+}
+
 template <int Dim>
 void Simulation<Dim>::refreshGhosts()
 {
@@ -181,6 +265,7 @@ void Simulation<Dim>::refreshGhosts()
         if (communicator_.any(!field.empty())) halo_.forward(communicator_, field);
     };
     forward(p.position);
+    placeImages();
     forward(p.velocity);
     forward(p.normal);
     forward(p.density);
@@ -191,21 +276,42 @@ void Simulation<Dim>::refreshGhosts()
     forward(walls_.conductionTemperature);
 }
 
-// The cells of the global grid around this process's particles, ghosts included.
+// The global cell of every particle: an owned one's from its position, as the serial cell list
+// finds it; a ghost's from its owner, plus a period's cells for an image (never from the image's
+// own position, whose rounding could put it in the next cell). Then the window around them all.
+// Returns the first owned particle outside the grid, if any.
 template <int Dim>
-void Simulation<Dim>::setCellWindow()
+std::optional<std::size_t> Simulation<Dim>::setCellWindow()
 {
+    auto& p = particles_;
+    cellCoordinates_.resize(p.size());
+    std::optional<std::size_t> outside;
+    for (const IndexRange range : {p.fluid(), p.walls()})
+        for (std::size_t i = range.begin; i < range.end; ++i) {
+            const auto c = cells_.cellOf(p.position[i]);
+            if (c)
+                cellCoordinates_[i] = *c;
+            else if (!outside)
+                outside = i;
+        }
+    halo_.forward(communicator_, cellCoordinates_);
+    for (const Halo::Image& image : halo_.images()) {
+        const PeriodicImage<Dim> m = PeriodicImage<Dim>::of(image.image);
+        for (int d = 0; d < Dim; ++d)
+            cellCoordinates_[image.slot][static_cast<std::size_t>(d)] +=
+                m.shift[static_cast<std::size_t>(d)] * cells_.cellsAlong(d);
+    }
     std::array<std::int64_t, Dim> first, last;
     first.fill(std::numeric_limits<std::int64_t>::max());
-    last.fill(0);
-    for (const Vector<Dim>& x : particles_.position)
-        for (int d = 0; d < Dim; ++d) {
-            const std::int64_t c = cells_.globalCell(x, d);
-            first[static_cast<std::size_t>(d)] = std::min(first[static_cast<std::size_t>(d)], c);
-            last[static_cast<std::size_t>(d)] = std::max(last[static_cast<std::size_t>(d)], c);
+    last.fill(std::numeric_limits<std::int64_t>::min());
+    for (const auto& c : cellCoordinates_)
+        for (std::size_t d = 0; d < static_cast<std::size_t>(Dim); ++d) {
+            first[d] = std::min(first[d], c[d]);
+            last[d] = std::max(last[d], c[d]);
         }
-    if (particles_.size() == 0) first.fill(0);
+    if (p.size() == 0) first.fill(0), last.fill(0);
     cells_.setWindow(first, last);
+    return outside;
 }
 
 template <int Dim>
@@ -280,7 +386,8 @@ template void Simulation<2>::decomposeAtStart();
 template void Simulation<2>::addGhosts();
 template void Simulation<2>::redistribute();
 template void Simulation<2>::refreshGhosts();
-template void Simulation<2>::setCellWindow();
+template std::optional<std::size_t> Simulation<2>::setCellWindow();
+template void Simulation<2>::placeImages();
 template void Simulation<2>::checkDisplacement() const;
 template const ParticleSet<2>& Simulation<2>::allParticles();
 template std::string Simulation<2>::describeDecomposition();
@@ -290,7 +397,8 @@ template void Simulation<3>::decomposeAtStart();
 template void Simulation<3>::addGhosts();
 template void Simulation<3>::redistribute();
 template void Simulation<3>::refreshGhosts();
-template void Simulation<3>::setCellWindow();
+template std::optional<std::size_t> Simulation<3>::setCellWindow();
+template void Simulation<3>::placeImages();
 template void Simulation<3>::checkDisplacement() const;
 template const ParticleSet<3>& Simulation<3>::allParticles();
 template std::string Simulation<3>::describeDecomposition();

@@ -6,7 +6,9 @@ and split, and a run restarts on any process count.
             surge front's .dat file and the .vtp's points and 'processor' field too
   restart   serial to 0.0125 s, np 2 to 0.0375 s, serial to 0.05 s against the run straight through
   cavity    the Re = 100 cavity at 20 x 20 (transport velocity, summation density, generalised walls,
-            the lid) and heatConductionWalls (mirrored wall temperature): np 2 and np 3
+            the lid) and heatConductionWalls (mirrored wall temperature): np 2 and np 3 (rcb)
+  periodic  poiseuille and couette (a periodic axis, the moving plate): np 2 and np 3 cut across
+            the periodic axis (simple, n = (np 1)), so that periodic images cross processes
   errors    np 2 without -parallel, and numberOfSubdomains other than np: exit status 1, one message
 The argument picks one; ctest runs each as its own test (label mpi, one at a time)."""
 import os
@@ -122,6 +124,21 @@ def test_cavity():
             same_state(serial, case, last, f"{name} np {processes}")
 
 
+def test_periodic():
+    for tutorial, name in (("tutorials/poiseuille", "parallelPoiseuille"), ("tutorials/couette", "parallelCouette")):
+        args = ["-set", "controlDict/endTime=0.1", "-set", "controlDict/writeInterval=0.1"]
+        serial = case_copy(name, tutorial, lambda case: None)
+        run("wcsph", serial, *args)
+        last = time_directories(serial)[-1]
+        for processes in (2, 3):
+            case = case_copy(f"{name}{processes}", tutorial, lambda case: None)
+            run_parallel(case, processes, "-parallel", *args,
+                         decomposition=f"numberOfSubdomains: {processes}\nmethod: simple\ncoeffs: {{ n: ({processes} 1) }}\n")
+            same_state(serial, case, last, f"{name} np {processes} (cut across the periodic axis)")
+            centre = [open(f"{c}/postProcessing/centre/0/centre.dat").read() for c in (serial, case)]
+            check(centre[0] == centre[1], f"{name} np {processes}: the probe's centre.dat is the serial run's")
+
+
 def test_errors():
     case = case_copy("parallelErrors", "tutorials/damBreak", lambda case: None)
     log = run_parallel(case, 2, expect=1)
@@ -132,4 +149,5 @@ def test_errors():
           "(the processes mpirun started), got 3" in log, "numberOfSubdomains 3 on np 2: exit 1, file, line and key")
 
 
-{"damBreak": test_dam_break, "restart": test_restart, "cavity": test_cavity, "errors": test_errors}[sys.argv[1]]()
+{"damBreak": test_dam_break, "restart": test_restart, "cavity": test_cavity, "periodic": test_periodic,
+ "errors": test_errors}[sys.argv[1]]()
