@@ -122,7 +122,12 @@ template <int Dim>
 void Simulation<Dim>::resumeIntegrator(const StateFileData& state)
 {
     auto* verlet = std::get_if<Verlet<Dim>>(&integrator_);
-    if (verlet == nullptr || state.previousVelocity.size() != particles_.size() * Dim) return;
+    if (verlet == nullptr) return;
+    if (decomposed()) {
+        resumeDecomposedIntegrator(state, *verlet);
+        return;
+    }
+    if (state.previousVelocity.size() != particles_.size() * Dim) return;
     StepState<Dim> previous;
     previous.velocity.resize(particles_.size());
     for (std::size_t i = 0; i < particles_.size(); ++i)
@@ -326,6 +331,7 @@ void Simulation<Dim>::writeState(TimeDirectoryWriter& writer, const std::string&
         // particle's process as the field 'processor'; all processes then share one outcome.
         std::vector<std::int32_t> owner;
         const ParticleSet<Dim> all = gatherParticles(communicator_, particles_, &owner);
+        const GatheredHistory history = gatherHistory();
         std::optional<std::string> failure;
         if (communicator_.isMaster()) {
             try {
@@ -333,6 +339,11 @@ void Simulation<Dim>::writeState(TimeDirectoryWriter& writer, const std::string&
                 StateFileView& view = state.view();
                 view.writeIndex = record.writeIndex;
                 view.particlesFingerprint = record.particlesFingerprint;
+                view.integratorSteps = history.integratorSteps;
+                const auto& v = history.particles.velocity;
+                view.previousVelocity = {v.empty() ? nullptr : v.front().data(), v.size() * Dim};
+                view.previousDensity = history.particles.density;
+                view.previousTemperature = history.particles.temperature;
                 VtpView fluid = vtpOf(all, true), walls = vtpOf(all, false);
                 fluid.integerFields.push_back({"processor", std::span(owner).subspan(0, all.fluidCount)});
                 walls.integerFields.push_back({"processor", std::span(owner).subspan(all.fluidCount)});

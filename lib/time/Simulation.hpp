@@ -146,6 +146,13 @@ private:
     void checkDisplacement() const;
     template <class Op>
     void forEachStateField(Op&& op);
+    // An integrator's fields one step back (Verlet's), on the master in the gathered order.
+    struct GatheredHistory {
+        long long integratorSteps = 0;
+        ParticleSet<Dim> particles; // velocity, density, temperature: the history
+    };
+    GatheredHistory gatherHistory();
+    void resumeDecomposedIntegrator(const StateFileData& state, Verlet<Dim>& verlet);
     void buildCells();
     double maxFluidSpeed() const;
     // Puts the walls of constant/motionProperties where they are at time t (from wallTime_).

@@ -7,6 +7,8 @@
 // skin in a step; a longer move stops the run (a ghost would be missing, never silently).
 #include "formats/TimeName.hpp"
 #include "particles/GatherParticles.hpp"
+#include "time/GhostSelection.hpp"
+#include "time/ParticleDecomposition.hpp"
 #include "time/RunError.hpp"
 #include "time/Simulation.hpp"
 
@@ -15,12 +17,11 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <unordered_map>
 
 namespace marea {
 
 namespace {
-
-constexpr double wallWeight = 0.25; // a wall particle's share of the work of a fluid one
 
 template <int Dim>
 const double* coordinates(const ParticleSet<Dim>& p)
@@ -60,6 +61,7 @@ void Simulation<Dim>::forEachStateField(Op&& op)
         f(walls_.conducts);
         f(walls_.conductionTemperature);
         f(walls_.spsStress);
+        std::visit([&](auto& integrator) { integrator.forEachHistoryField(f); }, integrator_);
     };
     std::vector<bool> used;
     visit([&](auto& field) { used.push_back(communicator_.any(!field.empty())); });
@@ -77,10 +79,6 @@ void Simulation<Dim>::refuseUndecomposable(const DomainBounds& domain) const
         throw InputError(decomposeParDictName, s.subdomainsLine, "numberOfSubdomains", problem, hint);
     };
     (void)domain;
-    if (std::holds_alternative<Verlet<Dim>>(integrator_))
-        refuse("the Verlet integrator runs on one process only in this version (its history from two steps back "
-               "does not travel with the particles yet)",
-               "use 'integrator: { type: predictorCorrector }' or symplectic in system/sphSchemes, or run serially");
     if (setup_.control.dropLeavingParticles)
         refuse("'particlesLeavingDomain: drop' (system/controlDict) runs on one process only in this version",
                "remove it, or run serially");
@@ -90,13 +88,7 @@ template <int Dim>
 void Simulation<Dim>::computeBoxes(bool fromAllParticles)
 {
     std::vector<double> points, weights;
-    const auto& p = particles_;
-    const IndexRange fluid = p.fluid(), walls = p.walls();
-    for (const IndexRange range : {fluid, walls})
-        for (std::size_t i = range.begin; i < range.end; ++i) {
-            points.insert(points.end(), p.position[i].data(), p.position[i].data() + Dim);
-            weights.push_back(range.begin == fluid.begin ? 1.0 : wallWeight);
-        }
+    appendWeightedPoints(particles_, points, weights);
     if (fromAllParticles) {
         // The same set on every process, whatever process owns what: the same boxes everywhere.
         auto all = [&](const std::vector<double>& v) {
@@ -117,9 +109,7 @@ template <int Dim>
 void Simulation<Dim>::decomposeAtStart()
 {
     const DecompositionSettings& s = *setup_.decomposition;
-    splitRule_.method = s.method == DecompositionMethod::rcb ? SplitMethod::rcb : SplitMethod::slabs;
-    splitRule_.cuts = s.cuts;
-    splitRule_.order = s.order;
+    splitRule_ = splitRuleOf(s);
     balanceEvery_ = s.balanceEvery;
     balanceThreshold_ = s.balanceThreshold;
     cells_.unwrap(); // the periodic images are ghosts
@@ -137,86 +127,18 @@ void Simulation<Dim>::decomposeAtStart()
     particles_.fluidCount = fluid;
 }
 
-// A periodic image: the shift of each axis in periods (-1, 0, 1), coded in one byte for the halo
-// (0: no shift; else 1 + the shifts as base-3 digits).
-template <int Dim>
-struct PeriodicImage {
-    std::array<int, Dim> shift{};
-
-    std::uint8_t code() const
-    {
-        int c = 0, weight = 1;
-        bool any = false;
-        for (int d = 0; d < Dim; ++d) {
-            c += (shift[static_cast<std::size_t>(d)] + 1) * weight;
-            weight *= 3;
-            any = any || shift[static_cast<std::size_t>(d)] != 0;
-        }
-        return any ? static_cast<std::uint8_t>(1 + c) : 0;
-    }
-    static PeriodicImage of(std::uint8_t code)
-    {
-        PeriodicImage m;
-        int c = code - 1;
-        for (int d = 0; d < Dim; ++d) {
-            m.shift[static_cast<std::size_t>(d)] = c % 3 - 1;
-            c /= 3;
-        }
-        return m;
-    }
-    // x moved by the shift as the serial cell list's query moves a neighbour: x + (+-period).
-    Vector<Dim> moved(Vector<Dim> x, const CellList<Dim>& cells) const
-    {
-        for (int d = 0; d < Dim; ++d)
-            if (const int k = shift[static_cast<std::size_t>(d)])
-                x[d] = x[d] + (k > 0 ? cells.period(d) : -cells.period(d));
-        return x;
-    }
-};
-
-// Every image of a point along the periodic axes (the point itself first).
-template <int Dim>
-std::vector<PeriodicImage<Dim>> periodicImages(const CellList<Dim>& cells)
-{
-    std::vector<PeriodicImage<Dim>> images(1);
-    for (int d = 0; d < Dim; ++d) {
-        if (!cells.isPeriodic(d)) continue;
-        const std::size_t n = images.size();
-        for (const int k : {-1, 1})
-            for (std::size_t m = 0; m < n; ++m) {
-                PeriodicImage<Dim> image = images[m];
-                image.shift[static_cast<std::size_t>(d)] = k;
-                images.push_back(image);
-            }
-    }
-    return images;
-}
-
 template <int Dim>
 void Simulation<Dim>::addGhosts()
 {
     auto& p = particles_;
-    // Each owned particle (or image) within the halo of another process's part of the domain;
-    // an image may also be a ghost of this process itself.
     const std::size_t ranks = static_cast<std::size_t>(communicator_.size());
-    std::vector<Box> parts = boxes_;
-    for (Box& b : parts)
-        for (int d = 0; d < Dim; ++d) {
-            const std::size_t k = static_cast<std::size_t>(d);
-            b.lower[k] = std::max(b.lower[k], domainMin_[d]);
-            b.upper[k] = std::min(b.upper[k], domainMax_[d]);
-        }
-    const std::vector<PeriodicImage<Dim>> images = periodicImages(cells_);
+    const GhostSelection<Dim> selection(boxes_, domainMin_, domainMax_, cells_, haloWidth_);
     std::vector<std::vector<Halo::Send>> fluidTo(ranks), wallsTo(ranks);
     for (std::size_t i = 0; i < p.size(); ++i)
-        for (const PeriodicImage<Dim>& image : images) {
-            const Vector<Dim> x = image.moved(p.position[i], cells_);
-            const std::uint8_t code = image.code();
-            for (std::size_t r = 0; r < ranks; ++r)
-                if ((code != 0 || static_cast<int>(r) != communicator_.rank()) &&
-                    parts[r].near(x.data(), Dim, haloWidth_))
-                    (i < p.fluidCount ? fluidTo : wallsTo)[r].push_back({static_cast<std::uint32_t>(i), code});
-        }
+        selection.forEachCopy(p.position[i], communicator_.rank(), [&](int r, std::uint8_t image) {
+            (i < p.fluidCount ? fluidTo : wallsTo)[static_cast<std::size_t>(r)].push_back(
+                {static_cast<std::uint32_t>(i), image});
+        });
     halo_.plan(communicator_, fluidTo, wallsTo, p.fluidCount, p.size());
     forEachStateField([&](auto& field) { halo_.add(communicator_, field); });
     placeImages();
@@ -339,6 +261,54 @@ void Simulation<Dim>::checkDisplacement() const
 }
 
 template <int Dim>
+typename Simulation<Dim>::GatheredHistory Simulation<Dim>::gatherHistory()
+{
+    StateFileView local;
+    std::visit([&](const auto& integrator) { integrator.record(local); }, integrator_);
+    GatheredHistory out;
+    out.integratorSteps = local.integratorSteps;
+    if (!communicator_.any(!local.previousVelocity.empty())) return out;
+    // A particle set holding the history, laid out as the particles, gathered as they are.
+    ParticleSet<Dim> h;
+    h.position = particles_.position;
+    h.id = particles_.id;
+    h.fluidCount = particles_.fluidCount;
+    h.ghostFluid = particles_.ghostFluid;
+    h.ghostWalls = particles_.ghostWalls;
+    h.velocity.resize(particles_.size());
+    for (std::size_t i = 0; i < h.velocity.size() && !local.previousVelocity.empty(); ++i)
+        for (int d = 0; d < Dim; ++d) h.velocity[i][d] = local.previousVelocity[i * Dim + static_cast<std::size_t>(d)];
+    h.density.assign(local.previousDensity.begin(), local.previousDensity.end());
+    h.temperature.assign(local.previousTemperature.begin(), local.previousTemperature.end());
+    out.particles = gatherParticles(communicator_, h);
+    return out;
+}
+
+// A restart of Verlet on several processes: state.h5 holds the history in its own (global)
+// order; each particle here takes its own by id.
+template <int Dim>
+void Simulation<Dim>::resumeDecomposedIntegrator(const StateFileData& state, Verlet<Dim>& verlet)
+{
+    const std::size_t n = state.id.size();
+    if (state.previousVelocity.size() != n * Dim) return;
+    std::unordered_map<std::int64_t, std::size_t> at;
+    for (std::size_t k = 0; k < n; ++k) at.emplace(state.id[k], k);
+    const auto& p = particles_;
+    StepState<Dim> previous;
+    previous.velocity.resize(p.size());
+    previous.density.resize(p.size());
+    if (!state.previousTemperature.empty()) previous.temperature.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const std::size_t k = at.at(p.id[i]);
+        for (int d = 0; d < Dim; ++d)
+            previous.velocity[i][d] = state.previousVelocity[k * Dim + static_cast<std::size_t>(d)];
+        previous.density[i] = state.previousDensity[k];
+        if (!previous.temperature.empty()) previous.temperature[i] = state.previousTemperature[k];
+    }
+    verlet.resume(std::move(previous), state.integratorSteps);
+}
+
+template <int Dim>
 const ParticleSet<Dim>& Simulation<Dim>::allParticles()
 {
     if (!decomposed()) return particles_;
@@ -384,6 +354,8 @@ template void Simulation<2>::refuseUndecomposable(const DomainBounds&) const;
 template void Simulation<2>::computeBoxes(bool);
 template void Simulation<2>::decomposeAtStart();
 template void Simulation<2>::addGhosts();
+template typename Simulation<2>::GatheredHistory Simulation<2>::gatherHistory();
+template void Simulation<2>::resumeDecomposedIntegrator(const StateFileData&, Verlet<2>&);
 template void Simulation<2>::redistribute();
 template void Simulation<2>::refreshGhosts();
 template std::optional<std::size_t> Simulation<2>::setCellWindow();
@@ -395,6 +367,8 @@ template void Simulation<3>::refuseUndecomposable(const DomainBounds&) const;
 template void Simulation<3>::computeBoxes(bool);
 template void Simulation<3>::decomposeAtStart();
 template void Simulation<3>::addGhosts();
+template typename Simulation<3>::GatheredHistory Simulation<3>::gatherHistory();
+template void Simulation<3>::resumeDecomposedIntegrator(const StateFileData&, Verlet<3>&);
 template void Simulation<3>::redistribute();
 template void Simulation<3>::refreshGhosts();
 template std::optional<std::size_t> Simulation<3>::setCellWindow();

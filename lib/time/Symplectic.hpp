@@ -50,6 +50,12 @@ public:
     {
     }
 
+    // A domain decomposition's migration moves no history: the state is saved after it.
+    template <class F>
+    void forEachHistoryField(F&&)
+    {
+    }
+
     // After particles were dropped at the end of a step: the step's saved start follows them, so
     // that a failure later in the step still restores a consistent state.
     void remove(const ParticleRemoval& removal) { start_.remove(removal); }

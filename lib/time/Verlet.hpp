@@ -52,6 +52,18 @@ public:
         if (!previous_.transportCorrection.empty()) reorder.permute(previous_.transportCorrection);
     }
 
+    // The history one step back, field by field, for a domain decomposition's migration (which
+    // moves it with the particles at the start of a step, before step() saves the current state).
+    template <class F>
+    void forEachHistoryField(F&& f)
+    {
+        f(previous_.position);
+        f(previous_.velocity);
+        f(previous_.density);
+        f(previous_.temperature);
+        f(previous_.transportCorrection);
+    }
+
     // After particles were dropped at the end of a step: the history follows them.
     void remove(const ParticleRemoval& removal)
     {

@@ -5,6 +5,8 @@ and split, and a run restarts on any process count.
             (rcb), np 3 (rcb, re-split every 5 steps), np 2 (hierarchical, cut along y); the
             surge front's .dat file and the .vtp's points and 'processor' field too
   restart   serial to 0.0125 s, np 2 to 0.0375 s, serial to 0.05 s against the run straight through
+  verlet    the same restart with the Verlet integrator (whose fields one step back travel with the
+            particles and go through state.h5), and np 3 straight through
   cavity    the Re = 100 cavity at 20 x 20 (transport velocity, summation density, generalised walls,
             the lid) and heatConductionWalls (mirrored wall temperature): np 2 and np 3 (rcb)
   periodic  poiseuille and couette (a periodic axis, the moving plate): np 2 and np 3 cut across
@@ -96,18 +98,29 @@ def test_dam_break():
               f"{name}: fluid.vtp holds {len(points)} points (20000) of processors {owners}")
 
 
-def test_restart():
-    straight = case_copy("parallelStraight", "tutorials/damBreak", dam_break)
-    run("wcsph", straight, *END)
-    case = case_copy("parallelRestart", "tutorials/damBreak", dam_break)
-    interval = ["-set", "controlDict/writeInterval=0.0125"]
+def test_restart(name="parallelRestart", scheme=()):
+    straight = case_copy(f"{name}Straight", "tutorials/damBreak", dam_break)
+    run("wcsph", straight, *END, *scheme)
+    case = case_copy(name, "tutorials/damBreak", dam_break)
+    interval = ["-set", "controlDict/writeInterval=0.0125", *scheme]
     run("wcsph", case, "-set", "controlDict/endTime=0.0125", *interval)
     log = run_parallel(case, 2, "-parallel", "-set", "controlDict/endTime=0.0375", *interval, decomposition=rcb(2))
-    check("Restarting from" in log, "np 2 restarts from the serial run's 0.0125")
-    log = run("wcsph", case, *END)
-    check("Restarting from" in log, "the serial run restarts from np 2's 0.0375")
+    check("Restarting from" in log, f"{name}: np 2 restarts from the serial run's 0.0125")
+    log = run("wcsph", case, *END, *scheme)
+    check("Restarting from" in log, f"{name}: the serial run restarts from np 2's 0.0375")
     for t in time_directories(straight):
-        same_state(straight, case, t, "serial -> np 2 -> serial")
+        same_state(straight, case, t, f"{name}: serial -> np 2 -> serial")
+    return straight
+
+
+def test_verlet():
+    verlet = ["-set", "sphSchemes/integrator/type=verlet"]
+    straight = test_restart("parallelVerlet", verlet)
+    case = case_copy("parallelVerlet3", "tutorials/damBreak", dam_break)
+    log = run_parallel(case, 3, "-parallel", *END, *verlet, decomposition=rcb(3))
+    check("Verlet" in log, "the log names the Verlet integrator")
+    for t in time_directories(straight):
+        same_state(straight, case, t, "parallelVerlet np 3")
 
 
 def test_cavity():
@@ -149,5 +162,5 @@ def test_errors():
           "(the processes mpirun started), got 3" in log, "numberOfSubdomains 3 on np 2: exit 1, file, line and key")
 
 
-{"damBreak": test_dam_break, "restart": test_restart, "cavity": test_cavity, "periodic": test_periodic,
+{"damBreak": test_dam_break, "restart": test_restart, "cavity": test_cavity, "periodic": test_periodic, "verlet": test_verlet,
  "errors": test_errors}[sys.argv[1]]()
