@@ -388,7 +388,13 @@ template <int Dim>
 void Simulation<Dim>::advance(double dt)
 {
     if (reorderEvery_ > 0 && step_ % reorderEvery_ == 0) reorderParticles();
-    if (decomposed()) redistribute();
+    if (decomposed()) {
+        redistribute();
+        // The density filter after the step searches the cell list of the last evaluation, which
+        // Verlet makes at the end of the step before: a serial run's is of these positions, but
+        // the migration changed the indices. Built again here, it is the same list.
+        if (std::holds_alternative<Verlet<Dim>>(integrator_)) buildCells();
+    }
     deltaT_ = dt;
     std::visit(
         [&](auto& integrator) {
