@@ -208,6 +208,16 @@ void Simulation<Dim>::failIfAny(const std::optional<std::string>& localMessage) 
     if (communicator_.any(localMessage.has_value())) failEverywhere(localMessage);
 }
 
+// A fixed step above the limits is the likeliest cause of a failure, whatever the symptom.
+template <int Dim>
+std::optional<std::string> Simulation<Dim>::fixedStepHint() const
+{
+    if (!fixedOver_) return std::nullopt;
+    return fmt::format("deltaT {:.6g} s in system/controlDict is {:.3g} times the {} limit {:.6g} s "
+                       "(adjustTimeStep no): lower deltaT, or set adjustTimeStep yes",
+                       fixedDeltaT_, fixedDeltaT_ / fixedOver_->deltaT, fixedOver_->criterion, fixedOver_->deltaT);
+}
+
 template <int Dim>
 void Simulation<Dim>::checkParticles() const
 {
@@ -237,14 +247,11 @@ void Simulation<Dim>::checkParticles() const
             x += fmt::format("{}{:.6g}", d ? " " : "", p.position[i][d]);
             v += fmt::format("{}{:.6g}", d ? " " : "", p.velocity[i][d]);
         }
-        // A fixed step above the limits is the likeliest cause, whatever the symptom.
         const std::string hint =
-            fixedOver_ ? fmt::format("deltaT {:.6g} s in system/controlDict is {:.3g} times the {} limit {:.6g} s "
-                                     "(adjustTimeStep no): lower deltaT, or set adjustTimeStep yes",
-                                     fixedDeltaT_, fixedDeltaT_ / fixedOver_->deltaT, fixedOver_->criterion,
-                                     fixedOver_->deltaT)
-            : isFinite ? "check the walls enclose the fluid, or widen 'domain' in system/particleDict"
-                       : "the run became unstable: lower maxCo in system/controlDict, or add artificial viscosity";
+            fixedStepHint().value_or(isFinite ? "check the walls enclose the fluid, or widen 'domain' in "
+                                                "system/particleDict"
+                                              : "the run became unstable: lower maxCo in system/controlDict, or add "
+                                                "artificial viscosity");
         message = fmt::format("particle {} {} at time {:.6g}: position ({}), velocity ({}), density {:.6g}\n"
                               "    hint: {}",
                               p.id[i], isFinite ? "left the domain" : "has a value that is not finite", time_, x, v,

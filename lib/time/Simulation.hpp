@@ -130,6 +130,7 @@ private:
     void shiftParticles(double dt);
     void dropLeavingParticles();
     void checkParticles() const;
+    std::optional<std::string> fixedStepHint() const;
     [[noreturn]] void failEverywhere(const std::optional<std::string>& localMessage) const;
     void failIfAny(const std::optional<std::string>& localMessage) const;
 
@@ -194,6 +195,7 @@ private:
     Halo halo_;
     double haloWidth_ = 0.0, skin_ = 0.0;
     std::vector<Vector<Dim>> stepStart_;                         // owned particles' positions after the migration
+    double stepStartTime_ = 0.0;                                 // the time of the migration
     std::vector<std::array<std::int64_t, Dim>> cellCoordinates_; // each particle's global cell
     int balanceEvery_ = 0;
     double balanceThreshold_ = 1.1;

@@ -145,6 +145,7 @@ void Simulation<Dim>::addGhosts()
     p.fluidCount += halo_.ghostFluid();
     p.ghostFluid = halo_.ghostFluid();
     p.ghostWalls = halo_.ghostWalls();
+    stepStartTime_ = time_;
     stepStart_.assign(p.position.begin(), p.position.begin() + static_cast<std::ptrdiff_t>(p.fluid().end));
     stepStart_.insert(stepStart_.end(), p.position.begin() + static_cast<std::ptrdiff_t>(p.walls().begin),
                       p.position.begin() + static_cast<std::ptrdiff_t>(p.walls().end));
@@ -255,8 +256,9 @@ void Simulation<Dim>::checkDisplacement() const
     if (largest > 0.5 * skin_ || !std::isfinite(largest))
         message = fmt::format("particle {} moved {:.6g} m in the step from time {:.9g}, more than half the skin "
                               "of the processes' halo ({:.6g} m): a neighbour on another process could be missed\n"
-                              "    hint: lower maxCo (or deltaT) in system/controlDict",
-                              p.id[at], largest, time_, 0.5 * skin_);
+                              "    hint: {}",
+                              p.id[at], largest, stepStartTime_, 0.5 * skin_,
+                              fixedStepHint().value_or("the run became unstable: lower maxCo in system/controlDict"));
     failIfAny(message);
 }
 

@@ -11,7 +11,8 @@ and split, and a run restarts on any process count.
             the lid) and heatConductionWalls (mirrored wall temperature): np 2 and np 3 (rcb)
   periodic  poiseuille and couette (a periodic axis, the moving plate): np 2 and np 3 cut across
             the periodic axis (simple, n = (np 1)), so that periodic images cross processes
-  errors    np 2 without -parallel, and numberOfSubdomains other than np: exit status 1, one message
+  errors    np 2 without -parallel, and numberOfSubdomains other than np: exit status 1, one message;
+            an unstable run: exit status 2, one message, the last good state written
 The argument picks one; ctest runs each as its own test (label mpi, one at a time)."""
 import os
 import sys
@@ -160,6 +161,17 @@ def test_errors():
     log = run_parallel(case, 2, "-parallel", expect=1, decomposition=rcb(3))
     check(log.count("--> marea error") == 1 and "system/decomposeParDict:1: key 'numberOfSubdomains': expected 2 "
           "(the processes mpirun started), got 3" in log, "numberOfSubdomains 3 on np 2: exit 1, file, line and key")
+    # A run that blows up on one process stops every process with one message and status 2,
+    # after writing the state before the failed step; nothing hangs (the timeout would say so).
+    log = run_parallel(case, 2, "-parallel", "-set", "controlDict/adjustTimeStep=no", "-set", "controlDict/deltaT=0.002",
+                       expect=2, decomposition=rcb(2))
+    written = time_directories(case)
+    check(log.count("--> marea run failed") == 1 and "lower deltaT, or set adjustTimeStep yes" in log and written,
+          f"an unstable run on np 2: exit 2, one message with the deltaT hint, the last good state written ({written})")
+    state = read_state(f"{case}/{written[-1]}/state.h5")
+    total = len(read_state(f"{case}/constant/particles.h5")["id"])
+    check(len(state["id"]) == total and np.array_equal(np.sort(state["id"]), np.sort(
+        read_state(f"{case}/constant/particles.h5")["id"])), f"the last good state holds every particle ({total}), once")
 
 
 {"damBreak": test_dam_break, "restart": test_restart, "cavity": test_cavity, "periodic": test_periodic, "verlet": test_verlet,
