@@ -122,42 +122,44 @@ void Communicator::exchange(const std::byte* send, const std::vector<std::size_t
 std::vector<std::byte> Communicator::allGather(const std::vector<std::byte>& local,
                                                std::vector<std::size_t>* counts) const
 {
-    if (size_ == 1) {
-        if (counts) *counts = {local.size()};
-        return local;
-    }
-    unsigned long long mine = local.size();
-    std::vector<unsigned long long> all(static_cast<std::size_t>(size_));
-    MPI_Allgather(&mine, 1, MPI_UNSIGNED_LONG_LONG, all.data(), 1, MPI_UNSIGNED_LONG_LONG, MPI_COMM_WORLD);
-    const std::vector<int> c = asInts({all.begin(), all.end()});
-    const std::vector<int> o = offsetsOf(c);
-    std::vector<std::byte> out(static_cast<std::size_t>(std::accumulate(c.begin(), c.end(), 0LL)));
-    MPI_Allgatherv(local.data(), static_cast<int>(mine), MPI_BYTE, out.data(), c.data(), o.data(), MPI_BYTE,
-                   MPI_COMM_WORLD);
-    if (counts) counts->assign(all.begin(), all.end());
-    return out;
+    return gatherTo(local, -1, counts);
 }
 
 std::vector<std::byte> Communicator::gather(const std::vector<std::byte>& local, int root,
                                             std::vector<std::size_t>* counts) const
 {
+    return gatherTo(local, root, counts);
+}
+
+// root < 0: on every process.
+std::vector<std::byte> Communicator::gatherTo(const std::vector<std::byte>& local, int root,
+                                              std::vector<std::size_t>* counts) const
+{
     if (size_ == 1) {
         if (counts) *counts = {local.size()};
         return local;
     }
+    const bool everywhere = root < 0;
     unsigned long long mine = local.size();
     std::vector<unsigned long long> all(static_cast<std::size_t>(size_));
-    MPI_Gather(&mine, 1, MPI_UNSIGNED_LONG_LONG, all.data(), 1, MPI_UNSIGNED_LONG_LONG, root, MPI_COMM_WORLD);
+    if (everywhere)
+        MPI_Allgather(&mine, 1, MPI_UNSIGNED_LONG_LONG, all.data(), 1, MPI_UNSIGNED_LONG_LONG, MPI_COMM_WORLD);
+    else
+        MPI_Gather(&mine, 1, MPI_UNSIGNED_LONG_LONG, all.data(), 1, MPI_UNSIGNED_LONG_LONG, root, MPI_COMM_WORLD);
     std::vector<int> c(static_cast<std::size_t>(size_), 0), o(static_cast<std::size_t>(size_), 0);
     std::vector<std::byte> out;
-    if (rank_ == root) {
+    if (everywhere || rank_ == root) {
         c = asInts({all.begin(), all.end()});
         o = offsetsOf(c);
         out.resize(static_cast<std::size_t>(std::accumulate(c.begin(), c.end(), 0LL)));
         if (counts) counts->assign(all.begin(), all.end());
     }
-    MPI_Gatherv(local.data(), static_cast<int>(mine), MPI_BYTE, out.data(), c.data(), o.data(), MPI_BYTE, root,
-                MPI_COMM_WORLD);
+    if (everywhere)
+        MPI_Allgatherv(local.data(), static_cast<int>(mine), MPI_BYTE, out.data(), c.data(), o.data(), MPI_BYTE,
+                       MPI_COMM_WORLD);
+    else
+        MPI_Gatherv(local.data(), static_cast<int>(mine), MPI_BYTE, out.data(), c.data(), o.data(), MPI_BYTE, root,
+                    MPI_COMM_WORLD);
     return out;
 }
 

@@ -48,6 +48,9 @@ public:
     void barrier() const;
 
 private:
+    std::vector<std::byte> gatherTo(const std::vector<std::byte>& local, int root,
+                                    std::vector<std::size_t>* counts) const;
+
     int rank_ = 0;
     int size_ = 1;
 };

@@ -29,14 +29,6 @@ using namespace marea;
 namespace {
 
 template <int Dim>
-Vector<Dim> toVector(const std::vector<double>& v)
-{
-    Vector<Dim> out;
-    for (int d = 0; d < Dim; ++d) out[d] = v[static_cast<std::size_t>(d)];
-    return out;
-}
-
-template <int Dim>
 int decomposeCase(const fs::path& caseDir, const ParticleFileData& file)
 {
     const CaseSetup setup = readCase(caseDir, Dim, {});
@@ -46,7 +38,7 @@ int decomposeCase(const fs::path& caseDir, const ParticleFileData& file)
     std::array<bool, Dim> periodic{};
     for (int d = 0; d < Dim && static_cast<std::size_t>(d) < file.periodic.size(); ++d)
         periodic[static_cast<std::size_t>(d)] = file.periodic[static_cast<std::size_t>(d)] != 0;
-    const Vector<Dim> lower = toVector<Dim>(file.domainMin), upper = toVector<Dim>(file.domainMax);
+    const Vector<Dim> lower = vectorOf<Dim>(file.domainMin), upper = vectorOf<Dim>(file.domainMax);
     const CellList<Dim> cells(lower, upper, formulation.kernelRadius(), periodic, 2);
     const double halo = formulation.kernelRadius() + 0.5 * p.h; // as the solver's (time/SimulationParallel.cpp)
 
