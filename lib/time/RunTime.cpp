@@ -257,6 +257,9 @@ RunSummary RunTime<Dim>::end()
     fmt::print(log_, "\nExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", cpuSeconds(), wall);
     if (control_.dropLeavingParticles)
         fmt::print(log_, "Dropped {} fluid particles that left the domain\n", simulation_.droppedTotal());
+    if (simulation_.communicator().parallel())
+        fmt::print(log_, "Split again {} times for the balance (system/decomposeParDict)\n{}", simulation_.resplits(),
+                   simulation_.describeDecomposition());
     printTimeShares(summary);
     const auto& p = simulation_.particles();
     const std::size_t ownedParticles = simulation_.communicator().sum(p.fluid().size() + p.walls().size());

@@ -108,6 +108,8 @@ public:
     const Communicator& communicator() const { return communicator_; }
     // The decomposition's figures for the log: owned and ghost particles of each process.
     std::string describeDecomposition();
+    // How often the balance (system/decomposeParDict) split the case again during this run.
+    long long resplits() const { return resplits_; }
     const PhaseSeconds& phases() const { return phases_; }
 
     // Writes the current state as the time directory `timeName`.
@@ -200,6 +202,7 @@ private:
     int balanceEvery_ = 0;
     double balanceThreshold_ = 1.1;
     ParticleSet<Dim> gathered_; // allParticles()'s
+    long long resplits_ = 0;
 };
 
 } // namespace marea

@@ -161,7 +161,10 @@ void Simulation<Dim>::redistribute()
     if (balanceEvery_ > 0 && step_ > 0 && step_ % balanceEvery_ == 0) {
         const double load = static_cast<double>(p.fluidCount) + wallWeight * static_cast<double>(p.wallCount());
         const double mean = communicator_.sum(load) / communicator_.size();
-        if (communicator_.max(load) > balanceThreshold_ * mean) computeBoxes(true);
+        if (communicator_.max(load) > balanceThreshold_ * mean) {
+            computeBoxes(true);
+            ++resplits_;
+        }
     }
     std::vector<int> destination(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) destination[i] = ownerOf(boxes_, p.position[i].data(), Dim);

@@ -88,6 +88,8 @@ def test_dam_break():
         case = case_copy(name, "tutorials/damBreak", dam_break)
         log = run_parallel(case, processes, "-parallel", *END, decomposition=decomposition)
         check(f"Processes   : {processes}" in log, f"{name}: the log names the {processes} processes")
+        resplits = int(log.split("Split again ")[1].split()[0])
+        check((resplits > 0) == ("balance" in decomposition), f"{name}: split again {resplits} times")
         check(time_directories(case) == times, f"{name}: the same write times {times}")
         for t in times:
             same_state(serial, case, t, name)
