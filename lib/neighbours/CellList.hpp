@@ -6,6 +6,14 @@
 // cells visited cover 25 h^2 instead of 36 h^2 around a 2h support in 2D, so fewer
 // candidates are rejected. Along a periodic axis the cells wrap around, and the query hands
 // each candidate with the shift that brings it next to the point.
+//
+// With a domain decomposition each process lists only a window of the global grid (setWindow):
+// the cells around its own particles and their ghosts. A particle's cell is found from the global
+// grid's origin and spacing and then offset, so every process puts a particle in the cell the
+// serial run does, and a query visits the same cells in the same order: the neighbour sums come
+// out bit for bit as in serial. Along a periodic axis such a list is unwrapped (unwrap()): the
+// ghosts include the periodic images of particles, at x + shift as the serial query computes it,
+// in the cells of the owner's cell plus a period's cells, so the window runs past the grid.
 #include "core/Vector.hpp"
 
 #include <omp.h>
@@ -40,6 +48,8 @@ public:
                 throw std::invalid_argument("a periodic axis must be at least three kernel supports long");
             invCell_[d] = periodic[d] ? static_cast<double>(cells_[d]) / extent : 1.0 / cellSize;
             period_[d] = extent;
+            offset_[d] = 0;
+            window_[d] = cells_[d];
             cellCount_ *= cells_[d];
             anyPeriodic_ = anyPeriodic_ || periodic[d];
         }
@@ -49,13 +59,63 @@ public:
         cellStart_.assign(static_cast<std::size_t>(cellCount_) + 1, 0);
     }
 
+    // Lists only the global cells first[d] .. last[d] (inclusive) of each axis from now on; a
+    // particle outside them is outside the grid for build(). Not along a periodic axis.
+    void setWindow(const std::array<std::int64_t, Dim>& first, const std::array<std::int64_t, Dim>& last)
+    {
+        if (anyPeriodic_ && !unwrapped_) throw std::invalid_argument("a window of the cells along a periodic axis");
+        cellCount_ = 1;
+        for (int d = 0; d < Dim; ++d) {
+            // Along an unwrapped periodic axis the images lie in cells past either end of the grid.
+            const std::int64_t from = first[static_cast<std::size_t>(d)], to = last[static_cast<std::size_t>(d)];
+            const std::int64_t lo = periodic_[d] ? from : 0, hi = periodic_[d] ? std::max(from, to) : cells_[d] - 1;
+            offset_[d] = std::clamp<std::int64_t>(first[static_cast<std::size_t>(d)], lo, hi);
+            window_[d] = std::clamp<std::int64_t>(last[static_cast<std::size_t>(d)], offset_[d], hi) - offset_[d] + 1;
+            cellCount_ *= window_[d];
+        }
+        if (cellCount_ >= static_cast<std::int64_t>(std::numeric_limits<std::uint32_t>::max()))
+            throw std::invalid_argument("a process's window holds more than 4e9 cells of the neighbour search");
+        cellStart_.assign(static_cast<std::size_t>(cellCount_) + 1, 0);
+    }
+
+    // From now on the periodic axes are not wrapped by the queries: the caller provides the
+    // periodic images as particles (a domain decomposition's ghosts) and their cells (build with
+    // cells). periodic() is then false; wrap() still brings points back into the domain.
+    void unwrap() { unwrapped_ = anyPeriodic_; }
+    bool hasPeriodicAxes() const { return anyPeriodic_; }
+    bool isPeriodic(int d) const { return periodic_[static_cast<std::size_t>(d)]; }
+    std::int64_t cellsAlong(int d) const { return cells_[d]; }
+    double period(int d) const { return period_[d]; }
+
+    // The global cell of a point as build() finds it (unclamped), or nullopt outside the grid.
+    std::optional<std::array<std::int64_t, Dim>> cellOf(const Vector<Dim>& p) const
+    {
+        std::array<std::int64_t, Dim> c;
+        for (int d = 0; d < Dim; ++d) {
+            const double s = (p[d] - lower_[d]) * invCell_[d];
+            if (!(s >= 0.0) || s >= static_cast<double>(cells_[d])) return std::nullopt; // also catches NaN
+            c[static_cast<std::size_t>(d)] = static_cast<std::int64_t>(s);
+        }
+        return c;
+    }
+
+    // The global cell of a point along axis d (clamped to the grid), as the queries find it.
+    std::int64_t globalCell(const Vector<Dim>& point, int d) const
+    {
+        return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((point[d] - lower_[d]) * invCell_[d])), 0,
+                                        cells_[d] - 1);
+    }
+
     // Sorts the particles into cells; returns the index of the first particle outside the
     // grid, if any (the grid is left unusable then: the caller stops the run).
     // The positions are kept by reference for forEachNeighbour: they must outlive the queries.
     // With ids, the particles of a cell are in id order, so every neighbour sum is taken in an
     // order fixed by cell and id: the same whatever the array order (reordering) and, with a
     // domain decomposition, whatever the process owns a particle. Without, in index order.
-    std::optional<std::size_t> build(const std::vector<Vector<Dim>>& x, const std::vector<std::int64_t>* ids = nullptr)
+    // With givenCells, particle i is in the global cell givenCells[i] (the window's), not the one of x[i]:
+    // a periodic image's (see unwrap()).
+    std::optional<std::size_t> build(const std::vector<Vector<Dim>>& x, const std::vector<std::int64_t>* ids = nullptr,
+                                     const std::vector<std::array<std::int64_t, Dim>>* givenCells = nullptr)
     {
         positions_ = &x;
         const std::size_t n = x.size();
@@ -67,7 +127,7 @@ public:
 #pragma omp parallel for schedule(static) reduction(min : firstOutside)
         for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(n); ++ii) {
             const std::size_t i = static_cast<std::size_t>(ii);
-            const auto c = cellIndex(x[i]);
+            const auto c = givenCells ? windowIndex((*givenCells)[i]) : cellIndex(x[i]);
             if (c)
                 cellOf_[i] = static_cast<std::uint32_t>(*c);
             else
@@ -114,30 +174,30 @@ public:
     void forEachCandidateRange(const Vector<Dim>& point, F&& f) const
     {
         std::int64_t c[Dim];
-        for (int d = 0; d < Dim; ++d)
-            c[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((point[d] - lower_[d]) * invCell_[d])),
-                                            0, cells_[d] - 1);
-        if (anyPeriodic_) {
+        for (int d = 0; d < Dim; ++d) c[d] = globalCell(point, d);
+        if (anyPeriodic_ && !unwrapped_) {
             forEachPeriodicCell(c, f);
             return;
         }
+        // The cells around c, of the window (local indices: the global ones less offset_).
+        std::int64_t from[Dim], to[Dim];
+        for (int d = 0; d < Dim; ++d) {
+            from[d] = std::max<std::int64_t>(c[d] - reach_, offset_[d]) - offset_[d];
+            to[d] = std::min<std::int64_t>(c[d] + reach_, offset_[d] + window_[d] - 1) - offset_[d];
+            if (from[d] > to[d]) return; // a point beyond the window: no particle listed is near it
+        }
         const Vector<Dim> noShift = Vector<Dim>::Zero();
-        const std::int64_t x0 = std::max<std::int64_t>(c[0] - reach_, 0);
-        const std::int64_t x1 = std::min<std::int64_t>(c[0] + reach_, cells_[0] - 1);
+        const std::int64_t x0 = from[0], x1 = to[0];
         auto visitRow = [&](std::int64_t rowOffset) {
             const std::uint32_t begin = cellStart_[static_cast<std::size_t>(rowOffset + x0)];
             const std::uint32_t end = cellStart_[static_cast<std::size_t>(rowOffset + x1 + 1)];
             if (begin < end) f(begin, end, noShift);
         };
-        const std::int64_t y0 = std::max<std::int64_t>(c[1] - reach_, 0),
-                           y1 = std::min<std::int64_t>(c[1] + reach_, cells_[1] - 1);
         if constexpr (Dim == 2) {
-            for (std::int64_t y = y0; y <= y1; ++y) visitRow(y * cells_[0]);
+            for (std::int64_t y = from[1]; y <= to[1]; ++y) visitRow(y * window_[0]);
         } else {
-            const std::int64_t z0 = std::max<std::int64_t>(c[2] - reach_, 0),
-                               z1 = std::min<std::int64_t>(c[2] + reach_, cells_[2] - 1);
-            for (std::int64_t z = z0; z <= z1; ++z)
-                for (std::int64_t y = y0; y <= y1; ++y) visitRow((z * cells_[1] + y) * cells_[0]);
+            for (std::int64_t z = from[2]; z <= to[2]; ++z)
+                for (std::int64_t y = from[1]; y <= to[1]; ++y) visitRow((z * window_[1] + y) * window_[0]);
         }
     }
 
@@ -185,9 +245,10 @@ public:
         }
     }
 
+    // Do the queries hand shifts (periodic axes, not unwrapped)?
     bool periodic() const
     {
-        return anyPeriodic_;
+        return anyPeriodic_ && !unwrapped_;
     }
     // Particle indices in cell order, from the last build: the order that keeps neighbours
     // close in memory.
@@ -296,14 +357,28 @@ private:
         }
     }
 
+    std::optional<std::int64_t> windowIndex(const std::array<std::int64_t, Dim>& global) const
+    {
+        std::int64_t index = 0, stride = 1;
+        for (int d = 0; d < Dim; ++d) {
+            const std::int64_t k = global[static_cast<std::size_t>(d)] - offset_[d];
+            if (k < 0 || k >= window_[d]) return std::nullopt;
+            index += k * stride;
+            stride *= window_[d];
+        }
+        return index;
+    }
+
     std::optional<std::int64_t> cellIndex(const Vector<Dim>& p) const
     {
         std::int64_t index = 0, stride = 1;
         for (int d = 0; d < Dim; ++d) {
             const double s = (p[d] - lower_[d]) * invCell_[d];
             if (!(s >= 0.0) || s >= static_cast<double>(cells_[d])) return std::nullopt; // also catches NaN
-            index += static_cast<std::int64_t>(s) * stride;
-            stride *= cells_[d];
+            const std::int64_t k = static_cast<std::int64_t>(s) - offset_[d];
+            if (k < 0 || k >= window_[d]) return std::nullopt;
+            index += k * stride;
+            stride *= window_[d];
         }
         return index;
     }
@@ -314,10 +389,13 @@ private:
     double radius_, radius2_;
     const std::vector<Vector<Dim>>* positions_ = nullptr;
     bool anyPeriodic_ = false;
+    bool unwrapped_ = false;
     double invCell_[Dim];
     double period_[Dim];
-    std::int64_t cells_[Dim];
-    std::int64_t cellCount_;
+    std::int64_t cells_[Dim];  // of the global grid
+    std::int64_t offset_[Dim]; // the window: its first global cell and its cells, per axis
+    std::int64_t window_[Dim];
+    std::int64_t cellCount_; // in the window
     std::vector<std::uint32_t> cellStart_, sorted_;
     std::vector<std::uint32_t> blockTotals_; // of inclusiveScan, one per thread
     std::vector<std::uint32_t> split_;       // of build: the cells of each thread
