@@ -16,4 +16,4 @@ target_sources(marea_functionObjects PRIVATE
   WallSurface.cpp
   WallForce.cpp
 )
-target_link_libraries(marea_functionObjects PUBLIC marea_case marea_particles marea_neighbours marea_sph PRIVATE fmt::fmt)
+target_link_libraries(marea_functionObjects PUBLIC marea_case marea_particles marea_neighbours marea_sph marea_parallel PRIVATE fmt::fmt)

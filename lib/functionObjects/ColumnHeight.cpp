@@ -42,13 +42,19 @@ template <int Dim>
 void ColumnHeight<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
 {
     double height = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < particles.fluidCount; ++i) {
+    for (std::size_t i = particles.fluid().begin; i < particles.fluid().end; ++i) {
         if (!selection_.contains(particles, i)) continue;
         const Vector<Dim>& x = particles.position[i];
         if ((x.array() < bandMin_.array()).any() || (x.array() > bandMax_.array()).any()) continue;
         height = std::max(height, x.dot(axis_));
     }
-    values[0] = height > -std::numeric_limits<double>::infinity() ? height : std::numeric_limits<double>::quiet_NaN();
+    values[0] = height;
+}
+
+template <int Dim>
+void ColumnHeight<Dim>::finalise(std::vector<double>& values) const
+{
+    if (values[0] == -std::numeric_limits<double>::infinity()) values[0] = std::numeric_limits<double>::quiet_NaN();
 }
 
 template class ColumnHeight<2>;

@@ -18,6 +18,8 @@ public:
 
 private:
     void sample(const ParticleSet<Dim>& particles, std::vector<double>& values) override;
+    std::vector<Reduction> combines() const override { return {Reduction::max}; }
+    void finalise(std::vector<double>& values) const override;
 
     Vector<Dim> axis_;
     Vector<Dim> bandMin_;

@@ -28,7 +28,7 @@ void FieldStatistics<Dim>::sample(const ParticleSet<Dim>& particles, std::vector
     double mass = 0.0, kinetic = 0.0, maxSpeed2 = 0.0;
     double minRho = inf, maxRho = -inf, minP = inf, maxP = -inf;
     long long count = 0;
-    for (std::size_t i = 0; i < particles.fluidCount; ++i) {
+    for (std::size_t i = particles.fluid().begin; i < particles.fluid().end; ++i) {
         if (!selection_.contains(particles, i)) continue;
         const double speed2 = particles.velocity[i].squaredNorm();
         mass += particles.mass[i];
@@ -40,15 +40,22 @@ void FieldStatistics<Dim>::sample(const ParticleSet<Dim>& particles, std::vector
         maxP = std::max(maxP, particles.pressure[i]);
         ++count;
     }
-    values[0] = mass;
-    values[1] = kinetic;
-    values[7] = static_cast<double>(count);
-    if (count == 0) return; // bounds of nothing stay NaN
-    values[2] = std::sqrt(maxSpeed2);
-    values[3] = minRho;
-    values[4] = maxRho;
-    values[5] = minP;
-    values[6] = maxP;
+    values = {mass, kinetic, maxSpeed2, minRho, maxRho, minP, maxP, static_cast<double>(count)};
+}
+
+template <int Dim>
+std::vector<Reduction> FieldStatistics<Dim>::combines() const
+{
+    using enum Reduction;
+    return {sum, sum, max, min, max, min, max, sum};
+}
+
+template <int Dim>
+void FieldStatistics<Dim>::finalise(std::vector<double>& values) const
+{
+    values[2] = std::sqrt(values[2]);
+    if (values[7] == 0.0) // bounds of nothing are NaN
+        for (std::size_t c = 2; c < 7; ++c) values[c] = std::numeric_limits<double>::quiet_NaN();
 }
 
 template class FieldStatistics<2>;

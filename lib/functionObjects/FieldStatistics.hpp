@@ -16,6 +16,8 @@ public:
 
 private:
     void sample(const ParticleSet<Dim>& particles, std::vector<double>& values) override;
+    std::vector<Reduction> combines() const override;
+    void finalise(std::vector<double>& values) const override;
 
     FluidSelection selection_;
 };

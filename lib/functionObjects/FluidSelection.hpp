@@ -18,7 +18,7 @@ public:
     template <int Dim>
     bool contains(const ParticleSet<Dim>& particles, std::size_t i) const
     {
-        return i < particles.fluidCount && (index_ < 0 || particles.region[i] == index_);
+        return particles.fluid().contains(i) && (index_ < 0 || particles.region[i] == index_);
     }
 
     // For the header: the region's name, or "all fluid regions".

@@ -1,6 +1,12 @@
 #pragma once
 // What the time loop sees of a function object (OpenFOAM's term): something that looks at
 // the particles after each step and writes what it finds under postProcessing/.
+//
+// With a domain decomposition every process calls execute() at the same times. A function object
+// that needsAllParticles() is handed every particle, gathered on the master (the others get an
+// empty set); one that does not samples each process's own particles (fluid() and walls(), not the
+// ghosts) and combines the results over the processes, so that nothing is gathered for it.
+#include "parallel/Communicator.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <filesystem>
@@ -48,10 +54,21 @@ public:
     virtual void open(const std::filesystem::path& directory) = 0;
 
     // Called once at the start time and after every time step; writes when the function
-    // object's own write control says so.
-    virtual void execute(const ParticleSet<Dim>& particles, double time, long long step) = 0;
+    // object's own write control says so. processes: those the particles are spread over.
+    virtual void execute(const ParticleSet<Dim>& particles, double time, long long step,
+                         const Communicator& processes) = 0;
+    void execute(const ParticleSet<Dim>& particles, double time, long long step)
+    {
+        execute(particles, time, step, Communicator::single());
+    }
 
-    // Writes at this time whatever the write control says: postProcess, on the written times.
+    // Would execute() at this time write? Changes nothing: the caller gathers the particles
+    // only when a function object that needs them all is due.
+    virtual bool dueAt(double time) const = 0;
+    virtual bool needsAllParticles() const = 0;
+
+    // Writes at this time whatever the write control says: postProcess, on the written times
+    // (one process).
     virtual void write(const ParticleSet<Dim>& particles, double time) = 0;
 
     // End of the run: flush and close.

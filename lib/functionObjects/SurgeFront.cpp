@@ -36,13 +36,19 @@ template <int Dim>
 void SurgeFront<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
 {
     double front = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < particles.fluidCount; ++i) {
+    for (std::size_t i = particles.fluid().begin; i < particles.fluid().end; ++i) {
         if (!selection_.contains(particles, i)) continue;
         const Vector<Dim> r = particles.position[i] - origin_;
         if (maxHeight_ && !(r[Dim - 1] < *maxHeight_)) continue;
         front = std::max(front, r.dot(direction_));
     }
-    values[0] = front > -std::numeric_limits<double>::infinity() ? front : std::numeric_limits<double>::quiet_NaN();
+    values[0] = front;
+}
+
+template <int Dim>
+void SurgeFront<Dim>::finalise(std::vector<double>& values) const
+{
+    if (values[0] == -std::numeric_limits<double>::infinity()) values[0] = std::numeric_limits<double>::quiet_NaN();
 }
 
 template class SurgeFront<2>;

@@ -49,34 +49,58 @@ void TabulatedFunctionObject<Dim>::open(const std::filesystem::path& directory)
 }
 
 template <int Dim>
-bool TabulatedFunctionObject<Dim>::due(double time)
+long long TabulatedFunctionObject<Dim>::intervalOf(double time) const
 {
     // Writes land on multiples of writeInterval, as OpenFOAM's runTime control does, so a
     // restarted run continues the same sequence of times.
     const double tolerance = 1e-9 * writeInterval_;
-    const long long index =
-        writeInterval_ > 0.0 ? static_cast<long long>(std::floor((time + tolerance) / writeInterval_)) : 0;
-    if (!started_ || writeInterval_ <= 0.0 || index > intervalIndex_) {
-        started_ = true;
-        intervalIndex_ = index;
-        return true;
-    }
-    return false;
+    return writeInterval_ > 0.0 ? static_cast<long long>(std::floor((time + tolerance) / writeInterval_)) : 0;
 }
 
 template <int Dim>
-void TabulatedFunctionObject<Dim>::execute(const ParticleSet<Dim>& particles, double time, long long /*step*/)
+bool TabulatedFunctionObject<Dim>::dueAt(double time) const
 {
-    if (!file_.isOpen() || !due(time)) return;
-    write(particles, time);
+    return !started_ || writeInterval_ <= 0.0 || intervalOf(time) > intervalIndex_;
+}
+
+template <int Dim>
+void TabulatedFunctionObject<Dim>::execute(const ParticleSet<Dim>& particles, double time, long long /*step*/,
+                                           const Communicator& processes)
+{
+    // Every process keeps the schedule, so that all of them sample (and combine) at the same times.
+    if (!dueAt(time)) return;
+    started_ = true;
+    intervalIndex_ = intervalOf(time);
+    writeSample(particles, time, processes);
 }
 
 template <int Dim>
 void TabulatedFunctionObject<Dim>::write(const ParticleSet<Dim>& particles, double time)
 {
-    if (!file_.isOpen()) return;
+    writeSample(particles, time, Communicator::single());
+}
+
+template <int Dim>
+void TabulatedFunctionObject<Dim>::writeSample(const ParticleSet<Dim>& particles, double time,
+                                               const Communicator& processes)
+{
+    const std::vector<Reduction> how = combines();
+    if (how.empty() && !processes.isMaster()) return; // the master alone holds the particles
     values_.assign(columns_.size(), std::nan(""));
     sample(particles, values_);
+    if (!how.empty()) {
+        for (const Reduction op : {Reduction::sum, Reduction::min, Reduction::max}) {
+            std::vector<double> part;
+            for (std::size_t c = 0; c < how.size(); ++c)
+                if (how[c] == op) part.push_back(values_[c]);
+            processes.allReduce(part, op);
+            std::size_t k = 0;
+            for (std::size_t c = 0; c < how.size(); ++c)
+                if (how[c] == op) values_[c] = part[k++];
+        }
+        finalise(values_);
+    }
+    if (!file_.isOpen()) return;
     line_.clear();
     auto out = std::back_inserter(line_);
     fmt::format_to(out, "{:.10g}", time);

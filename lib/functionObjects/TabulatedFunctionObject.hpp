@@ -20,8 +20,11 @@ struct TableColumn {
 template <int Dim>
 class TabulatedFunctionObject : public FunctionObject<Dim> {
 public:
+    using FunctionObject<Dim>::execute;
     void open(const std::filesystem::path& directory) final;
-    void execute(const ParticleSet<Dim>& particles, double time, long long step) final;
+    void execute(const ParticleSet<Dim>& particles, double time, long long step, const Communicator& processes) final;
+    bool dueAt(double time) const final;
+    bool needsAllParticles() const final { return combines().empty(); }
     void write(const ParticleSet<Dim>& particles, double time) final;
     void finish() final;
 
@@ -39,8 +42,18 @@ protected:
     // One value per column after time, in the order of addColumn; NaN where there is none.
     virtual void sample(const ParticleSet<Dim>& particles, std::vector<double>& values) = 0;
 
+    // How each value of sample() combines over processes, for a function object whose sample()
+    // reads only the owned particles (particles.fluid(), particles.walls(); a process's ghosts are
+    // another's own) and whose values are sums, minima or maxima of them. Empty (the default):
+    // sample() needs every particle, and sees them gathered on the master.
+    virtual std::vector<Reduction> combines() const { return {}; }
+    // The values as written, from the combined ones (e.g. the maximum over no particle, -inf, to NaN).
+    virtual void finalise(std::vector<double>& /*values*/) const {}
+
 private:
-    bool due(double time);
+    // The interval index of time; due when it is past the last one written (or at the first call).
+    long long intervalOf(double time) const;
+    void writeSample(const ParticleSet<Dim>& particles, double time, const Communicator& processes);
 
     std::string type_;
     double writeInterval_ = 0.0;

@@ -90,6 +90,13 @@ bool Communicator::any(bool local) const
     return reduce(local ? 1 : 0, MPI_INT, MPI_MAX, size_) != 0;
 }
 
+void Communicator::allReduce(std::vector<double>& values, Reduction op) const
+{
+    if (size_ == 1 || values.empty()) return;
+    const MPI_Op mpiOp = op == Reduction::sum ? MPI_SUM : op == Reduction::min ? MPI_MIN : MPI_MAX;
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, mpiOp, MPI_COMM_WORLD);
+}
+
 void Communicator::broadcast(std::string& text, int root) const
 {
     if (size_ == 1) return;

@@ -11,9 +11,15 @@
 
 namespace marea {
 
+// How values combine over the processes.
+enum class Reduction { sum, min, max };
+
 class Communicator {
 public:
+    // The processes of the run: MPI_COMM_WORLD where MPI was started, else one process.
     Communicator();
+    // One process alone, whether or not MPI runs: for work that is not shared (the master's own).
+    static Communicator single() { return Communicator(0, 1); }
 
     int rank() const { return rank_; }
     int size() const { return size_; }
@@ -26,6 +32,8 @@ public:
     std::size_t sum(std::size_t local) const;
     long long min(long long local) const;
     long long max(long long local) const;
+    // Each element combined over the processes (the same length everywhere), on every process.
+    void allReduce(std::vector<double>& values, Reduction op) const;
     // True when `local` is true on any process.
     bool any(bool local) const;
 
@@ -48,6 +56,7 @@ public:
     void barrier() const;
 
 private:
+    Communicator(int rank, int size) : rank_(rank), size_(size) {}
     std::vector<std::byte> gatherTo(const std::vector<std::byte>& local, int root,
                                     std::vector<std::size_t>* counts) const;
 

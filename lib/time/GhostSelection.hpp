@@ -14,6 +14,15 @@
 
 namespace marea {
 
+// The skin of the processes' halo beyond the kernel radius, for smoothing length h: the ghosts
+// chosen serve until some particle has moved half of it, so a wider skin means more ghosts but
+// fewer choices. With h a particle may move h/4 before the next step chooses again, and the step
+// after has another h/4 (a step moves a particle by about maxCo h |v| / c0, a few hundredths of h).
+inline double haloSkin(double h)
+{
+    return h;
+}
+
 // A periodic image: the shift of each axis in periods (-1, 0, 1), coded in one byte for the halo
 // (0: no shift; else 1 + the shifts as base-3 digits).
 template <int Dim>

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <ctime>
@@ -217,9 +218,16 @@ template <int Dim>
 void RunTime<Dim>::executeFunctions()
 {
     if (functions_.empty()) return;
-    const ParticleSet<Dim>& all = simulation_.allParticles();
-    if (!master()) return;
-    for (auto& f : functions_) f->execute(all, simulation_.time(), simulation_.step());
+    const double t = simulation_.time();
+    // Every particle on the master only when a function object due now needs them all: the
+    // others combine what each process finds among its own, and a gather every step would
+    // cost a parallel run more than its pair loops.
+    const bool gather = std::any_of(functions_.begin(), functions_.end(),
+                                    [&](const auto& f) { return f->needsAllParticles() && f->dueAt(t); });
+    const ParticleSet<Dim>& own = simulation_.particles();
+    const ParticleSet<Dim>& all = gather ? simulation_.allParticles() : own;
+    const Communicator& processes = simulation_.communicator();
+    for (auto& f : functions_) f->execute(f->needsAllParticles() ? all : own, t, simulation_.step(), processes);
 }
 
 template <int Dim>
@@ -258,7 +266,10 @@ RunSummary RunTime<Dim>::end()
     if (control_.dropLeavingParticles)
         fmt::print(log_, "Dropped {} fluid particles that left the domain\n", simulation_.droppedTotal());
     if (simulation_.communicator().parallel())
-        fmt::print(log_, "Split again {} times for the balance (system/decomposeParDict)\n{}", simulation_.resplits(),
+        fmt::print(log_,
+                   "Ghosts chosen again (and particles moved to their new processes) at {} of {} steps; split again {} "
+                   "times for the balance (system/decomposeParDict)\n{}",
+                   simulation_.redistributions(), summary.steps, simulation_.resplits(),
                    simulation_.describeDecomposition());
     printTimeShares(summary);
     const auto& p = simulation_.particles();

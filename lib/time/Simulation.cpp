@@ -394,9 +394,16 @@ void Simulation<Dim>::reorderParticles()
 template <int Dim>
 void Simulation<Dim>::advance(double dt)
 {
-    if (reorderEvery_ > 0 && step_ % reorderEvery_ == 0) reorderParticles();
-    if (decomposed()) {
-        redistribute();
+    // With a domain decomposition the reordering waits for the next redistribution, which it
+    // would otherwise force (the halo's indices): it changes only the speed, never a result.
+    const bool reorderDue = reorderEvery_ > 0 && step_ - lastReorder_ >= reorderEvery_;
+    const bool redistribute = decomposed() && redistributionDue();
+    if (reorderDue && (redistribute || !decomposed())) {
+        reorderParticles();
+        lastReorder_ = step_;
+    }
+    if (redistribute) {
+        this->redistribute();
         // The density filter after the step searches the cell list of the last evaluation, which
         // Verlet makes at the end of the step before: a serial run's is of these positions, but
         // the migration changed the indices. Built again here, it is the same list.

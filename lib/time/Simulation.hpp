@@ -110,6 +110,8 @@ public:
     std::string describeDecomposition();
     // How often the balance (system/decomposeParDict) split the case again during this run.
     long long resplits() const { return resplits_; }
+    // How often the particles moved between processes and the ghosts were chosen again.
+    long long redistributions() const { return redistributions_; }
     const PhaseSeconds& phases() const { return phases_; }
 
     // Writes the current state as the time directory `timeName`.
@@ -141,12 +143,13 @@ private:
     void refuseUndecomposable(const DomainBounds& domain) const;
     void decomposeAtStart();
     void computeBoxes(bool fromAllParticles);
+    bool redistributionDue() const;
     void redistribute();
     void addGhosts();
     void refreshGhosts();
     std::optional<std::size_t> setCellWindow();
     void placeImages();
-    void checkDisplacement() const;
+    void checkDisplacement();
     template <class Op>
     void forEachStateField(Op&& op);
     // An integrator's fields one step back (Verlet's), on the master in the gathered order.
@@ -172,6 +175,7 @@ private:
     AnyIntegrator<Dim> integrator_;
     TimeStepInputs stepInputs_;
     int reorderEvery_;
+    long long lastReorder_ = 0; // the step of the last reordering (the first run of steps counts from 0)
     PhaseSeconds phases_;
     Reordering<Dim> reordering_;
     std::vector<double> scratch_;
@@ -196,13 +200,15 @@ private:
     Migration migration_;
     Halo halo_;
     double haloWidth_ = 0.0, skin_ = 0.0;
-    std::vector<Vector<Dim>> stepStart_;                         // owned particles' positions after the migration
-    double stepStartTime_ = 0.0;                                 // the time of the migration
+    std::vector<Vector<Dim>> selectionStart_; // owned particles' positions when the ghosts were chosen
+    double selectionTime_ = 0.0;              // the time they were chosen
+    double movedSinceSelection_ = 0.0;        // the largest move since then, over all processes
     std::vector<std::array<std::int64_t, Dim>> cellCoordinates_; // each particle's global cell
     int balanceEvery_ = 0;
     double balanceThreshold_ = 1.1;
     ParticleSet<Dim> gathered_; // allParticles()'s
     long long resplits_ = 0;
+    long long redistributions_ = 0;
 };
 
 } // namespace marea

@@ -2,9 +2,11 @@
 // process owns the particles in its box (parallel/Decomposition.hpp) and holds ghosts of the
 // others' particles within the halo of it, a kernel radius and a skin. Ownership changes only at
 // the start of a step (migration), so that the integrator's saved state and the rates stay in
-// step with the particles through the step; the ghost set is chosen then too, for the whole step,
-// and its values are refreshed from the owners before each use. A particle may move by half the
-// skin in a step; a longer move stops the run (a ghost would be missing, never silently).
+// step with the particles through the step; the ghost set is chosen then too, and its values are
+// refreshed from the owners before each use. The set serves for as many steps as no particle has
+// moved by half the skin since it was chosen (then a particle and its neighbour, each moved less,
+// are still closer than the halo); past a quarter the next step chooses again, and a move past
+// half stops the run (a ghost would be missing, never silently).
 #include "formats/TimeName.hpp"
 #include "particles/GatherParticles.hpp"
 #include "time/GhostSelection.hpp"
@@ -113,7 +115,7 @@ void Simulation<Dim>::decomposeAtStart()
     balanceEvery_ = s.balanceEvery;
     balanceThreshold_ = s.balanceThreshold;
     cells_.unwrap(); // the periodic images are ghosts
-    skin_ = 0.5 * particles_.h;
+    skin_ = haloSkin(particles_.h);
     haloWidth_ = formulation_.kernelRadius() + skin_;
     // Every process read all the particles: each computes the same boxes and keeps its own.
     computeBoxes(false);
@@ -145,15 +147,30 @@ void Simulation<Dim>::addGhosts()
     p.fluidCount += halo_.ghostFluid();
     p.ghostFluid = halo_.ghostFluid();
     p.ghostWalls = halo_.ghostWalls();
-    stepStartTime_ = time_;
-    stepStart_.assign(p.position.begin(), p.position.begin() + static_cast<std::ptrdiff_t>(p.fluid().end));
-    stepStart_.insert(stepStart_.end(), p.position.begin() + static_cast<std::ptrdiff_t>(p.walls().begin),
-                      p.position.begin() + static_cast<std::ptrdiff_t>(p.walls().end));
+    selectionTime_ = time_;
+    movedSinceSelection_ = 0.0;
+    selectionStart_.assign(p.position.begin(), p.position.begin() + static_cast<std::ptrdiff_t>(p.fluid().end));
+    selectionStart_.insert(selectionStart_.end(), p.position.begin() + static_cast<std::ptrdiff_t>(p.walls().begin),
+                           p.position.begin() + static_cast<std::ptrdiff_t>(p.walls().end));
+}
+
+// Migrate and choose the ghosts again at this step's start? Always along periodic axes, where a
+// particle that crosses the period is wrapped to the other end (and its images with it); when
+// the balance is due; else once a
+// particle moved a quarter of the skin since the last choice, so that the next step has another
+// quarter before checkDisplacement stops the run (a step moves a particle by v dt < maxCo h v / c0,
+// a few hundredths of h).
+template <int Dim>
+bool Simulation<Dim>::redistributionDue() const
+{
+    const bool balanceDue = balanceEvery_ > 0 && step_ > 0 && step_ % balanceEvery_ == 0;
+    return cells_.hasPeriodicAxes() || balanceDue || movedSinceSelection_ > 0.25 * skin_;
 }
 
 template <int Dim>
 void Simulation<Dim>::redistribute()
 {
+    ++redistributions_;
     auto& p = particles_;
     forEachStateField([&](auto& field) { halo_.strip(field); });
     p.fluidCount -= p.ghostFluid;
@@ -241,28 +258,30 @@ std::optional<std::size_t> Simulation<Dim>::setCellWindow()
 }
 
 template <int Dim>
-void Simulation<Dim>::checkDisplacement() const
+void Simulation<Dim>::checkDisplacement()
 {
     const auto& p = particles_;
     double largest = 0.0;
     std::size_t at = 0;
     const std::size_t ownedFluid = p.fluid().end;
-    for (std::size_t k = 0; k < stepStart_.size(); ++k) {
+    for (std::size_t k = 0; k < selectionStart_.size(); ++k) {
         const std::size_t i = k < ownedFluid ? k : p.walls().begin + (k - ownedFluid);
-        const double moved = (p.position[i] - stepStart_[k]).norm();
-        if (moved > largest) {
+        const double moved = (p.position[i] - selectionStart_[k]).norm();
+        if (!(moved <= largest)) { // a NaN too
             largest = moved;
             at = i;
         }
     }
     std::optional<std::string> message;
-    if (largest > 0.5 * skin_ || !std::isfinite(largest))
-        message = fmt::format("particle {} moved {:.6g} m in the step from time {:.9g}, more than half the skin "
-                              "of the processes' halo ({:.6g} m): a neighbour on another process could be missed\n"
+    if (!(largest <= 0.5 * skin_))
+        message = fmt::format("particle {} moved {:.6g} m since the processes chose their ghosts at time {:.9g}, "
+                              "more than half the skin of their halo ({:.6g} m): a neighbour on another process could "
+                              "be missed\n"
                               "    hint: {}",
-                              p.id[at], largest, stepStartTime_, 0.5 * skin_,
+                              p.id[at], largest, selectionTime_, 0.5 * skin_,
                               fixedStepHint().value_or("the run became unstable: lower maxCo in system/controlDict"));
     failIfAny(message);
+    movedSinceSelection_ = communicator_.max(largest);
 }
 
 template <int Dim>
@@ -361,11 +380,12 @@ template void Simulation<2>::decomposeAtStart();
 template void Simulation<2>::addGhosts();
 template typename Simulation<2>::GatheredHistory Simulation<2>::gatherHistory();
 template void Simulation<2>::resumeDecomposedIntegrator(const StateFileData&, Verlet<2>&);
+template bool Simulation<2>::redistributionDue() const;
 template void Simulation<2>::redistribute();
 template void Simulation<2>::refreshGhosts();
 template std::optional<std::size_t> Simulation<2>::setCellWindow();
 template void Simulation<2>::placeImages();
-template void Simulation<2>::checkDisplacement() const;
+template void Simulation<2>::checkDisplacement();
 template const ParticleSet<2>& Simulation<2>::allParticles();
 template std::string Simulation<2>::describeDecomposition();
 template void Simulation<3>::refuseUndecomposable(const DomainBounds&) const;
@@ -374,11 +394,12 @@ template void Simulation<3>::decomposeAtStart();
 template void Simulation<3>::addGhosts();
 template typename Simulation<3>::GatheredHistory Simulation<3>::gatherHistory();
 template void Simulation<3>::resumeDecomposedIntegrator(const StateFileData&, Verlet<3>&);
+template bool Simulation<3>::redistributionDue() const;
 template void Simulation<3>::redistribute();
 template void Simulation<3>::refreshGhosts();
 template std::optional<std::size_t> Simulation<3>::setCellWindow();
 template void Simulation<3>::placeImages();
-template void Simulation<3>::checkDisplacement() const;
+template void Simulation<3>::checkDisplacement();
 template const ParticleSet<3>& Simulation<3>::allParticles();
 template std::string Simulation<3>::describeDecomposition();
 

@@ -15,6 +15,7 @@ and split, and a run restarts on any process count.
             an unstable run: exit status 2, one message, the last good state written
 The argument picks one; ctest runs each as its own test (label mpi, one at a time)."""
 import os
+import re
 import sys
 
 import numpy as np
@@ -72,6 +73,25 @@ def case_copy(name, tutorial, edit):
 
 def dam_break(case):
     set_dx(case, 0.01)
+    # Function objects that each process samples on its own particles, combined over the processes
+    # (surgeFront: a maximum; fieldStatistics: sums, minima and maxima).
+    with open(f"{case}/system/controlDict", "a") as f:
+        f.write("  statistics:\n    type: fieldStatistics\n  height:\n    type: columnHeight\n")
+
+
+def same_statistics(serial, case, name):
+    """fieldStatistics and columnHeight of a parallel run against the serial run's: the bounds and
+    the count exactly, the sums (mass, kinetic energy: another order of summation) to round-off."""
+    for fo in ("statistics", "height"):
+        a, b = (np.loadtxt(f"{c}/postProcessing/{fo}/0/{fo}.dat", ndmin=2) for c in (serial, case))
+        check(a.shape == b.shape, f"{name}: {fo}.dat has the serial run's {a.shape[0]} lines")
+        columns = range(a.shape[1])
+        sums = (1, 2) if fo == "statistics" else ()
+        exact = [c for c in columns if c not in sums]
+        check(np.array_equal(a[:, exact], b[:, exact]), f"{name}: {fo}.dat's time, bounds and count are the serial run's")
+        for c in sums:
+            error = np.max(np.abs(a[:, c] - b[:, c]) / np.maximum(np.abs(a[:, c]), 1e-300))
+            check(error < 1e-12, f"{name}: {fo}.dat column {c + 1} within {error:.2g} of the serial run's (< 1e-12)")
 
 
 END = ["-set", "controlDict/endTime=0.05", "-set", "controlDict/writeInterval=0.0125"]
@@ -88,13 +108,18 @@ def test_dam_break():
         case = case_copy(name, "tutorials/damBreak", dam_break)
         log = run_parallel(case, processes, "-parallel", *END, decomposition=decomposition)
         check(f"Processes   : {processes}" in log, f"{name}: the log names the {processes} processes")
-        resplits = int(log.split("Split again ")[1].split()[0])
+        resplits = int(re.search(r"split again (\d+) times", log).group(1))
         check((resplits > 0) == ("balance" in decomposition), f"{name}: split again {resplits} times")
+        chosen, steps = map(int, re.search(r"Ghosts chosen again .* at (\d+) of (\d+) steps", log).groups())
+        # The ghosts serve until a particle moved a quarter of the skin (h): several steps each.
+        check(0 < chosen < steps / 4 or "balance" in decomposition,
+              f"{name}: the ghosts were chosen again at {chosen} of {steps} steps")
         check(time_directories(case) == times, f"{name}: the same write times {times}")
         for t in times:
             same_state(serial, case, t, name)
         front = [open(f"{c}/postProcessing/front/0/front.dat").read() for c in (serial, case)]
         check(front[0] == front[1], f"{name}: postProcessing/front/0/front.dat is the serial run's")
+        same_statistics(serial, case, name)
         points, arrays, _ = read_vtp(f"{case}/{times[-1]}/fluid.vtp")
         owners = sorted(set(arrays["processor"].tolist()))
         check(len(points) == 20000 and owners == list(range(processes)),

@@ -40,7 +40,7 @@ int decomposeCase(const fs::path& caseDir, const ParticleFileData& file)
         periodic[static_cast<std::size_t>(d)] = file.periodic[static_cast<std::size_t>(d)] != 0;
     const Vector<Dim> lower = vectorOf<Dim>(file.domainMin), upper = vectorOf<Dim>(file.domainMax);
     const CellList<Dim> cells(lower, upper, formulation.kernelRadius(), periodic, 2);
-    const double halo = formulation.kernelRadius() + 0.5 * p.h; // as the solver's (time/SimulationParallel.cpp)
+    const double halo = formulation.kernelRadius() + haloSkin(p.h); // as the solver's
 
     std::vector<double> points, weights;
     appendWeightedPoints(p, points, weights);
@@ -56,7 +56,7 @@ int decomposeCase(const fs::path& caseDir, const ParticleFileData& file)
                               [&](int r, std::uint8_t) { ++ghosts[static_cast<std::size_t>(r)]; });
     }
     double largest = 0.0, total = 0.0;
-    fmt::print("{} processes, method {}; halo {:.6g} m (kernel radius + h/2)\n", parts,
+    fmt::print("{} processes, method {}; halo {:.6g} m (kernel radius + h)\n", parts,
                settings.method == DecompositionMethod::rcb      ? "rcb"
                : settings.method == DecompositionMethod::simple ? "simple"
                                                                 : "hierarchical",
