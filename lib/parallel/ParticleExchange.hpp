@@ -197,16 +197,28 @@ public:
                                    reinterpret_cast<const std::byte*>(images.data() + images.size())),
             sendItems_, receiveItems_);
         images_.clear();
-        for (std::size_t k = 0; k < arrived.size(); ++k)
-            if (arrived[k] != 0) images_.push_back({slots_[k], arrived[k]});
+        arrivals_.clear();
+        const std::size_t me = static_cast<std::size_t>(comm.rank());
+        std::size_t k = 0;
+        for (std::size_t r = 0; r < ranks; ++r)
+            for (std::size_t n = 0; n < receiveItems_[r]; ++n, ++k) {
+                const Image ghost{slots_[k], arrived[k], r == me};
+                arrivals_.push_back(ghost);
+                if (ghost.image != 0) images_.push_back(ghost);
+            }
     }
 
-    // The ghosts that are periodic images: (slot, imageCode).
+    // A ghost: its slot, which periodic image of its owner's particle it is (imageCode: 0 the
+    // particle itself), and whether its owner is this process (an image of its own particle).
     struct Image {
         std::uint32_t slot;
         std::uint8_t image;
+        bool self;
     };
+    // The ghosts that are periodic images.
     const std::vector<Image>& images() const { return images_; }
+    // Every ghost.
+    const std::vector<Image>& arrivals() const { return arrivals_; }
 
     std::size_t ghostFluid() const { return ghostFluid_; }
     std::size_t ghostWalls() const { return ghostWalls_; }
@@ -241,7 +253,7 @@ public:
 
 private:
     std::vector<std::uint32_t> sendBefore_, sendAfter_, slots_;
-    std::vector<Image> images_;
+    std::vector<Image> images_, arrivals_;
     std::vector<std::size_t> sendItems_, receiveItems_, receiveFluid_, receiveWalls_;
     std::size_t ownedFluid_ = 0, ownedWalls_ = 0, ghostFluid_ = 0, ghostWalls_ = 0;
 };

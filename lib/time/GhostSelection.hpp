@@ -3,7 +3,7 @@
 // periodic images among them: for the solver (time/SimulationParallel.cpp) and decomposeCase.
 // A particle goes to every other process whose part of the domain (its box cut to the domain)
 // lies within the halo of it; along a periodic axis its images x +- L too, to any process, the
-// owner itself included.
+// owner itself included, and a process's part counts at x +- L as well (see GhostSelection).
 #include "neighbours/CellList.hpp"
 #include "parallel/Decomposition.hpp"
 
@@ -21,6 +21,20 @@ namespace marea {
 inline double haloSkin(double h)
 {
     return h;
+}
+
+// x moved by k[d] periods along each axis; by one exactly as the serial query does (x + (+-period)).
+template <int Dim>
+Vector<Dim> movedBy(Vector<Dim> x, const std::array<int, Dim>& k, const CellList<Dim>& cells)
+{
+    for (int d = 0; d < Dim; ++d) {
+        const int n = k[static_cast<std::size_t>(d)];
+        if (n == 1 || n == -1)
+            x[d] = x[d] + (n > 0 ? cells.period(d) : -cells.period(d));
+        else if (n != 0)
+            x[d] = x[d] + n * cells.period(d);
+    }
+    return x;
 }
 
 // A periodic image: the shift of each axis in periods (-1, 0, 1), coded in one byte for the halo
@@ -43,6 +57,7 @@ struct PeriodicImage {
     static PeriodicImage of(std::uint8_t code)
     {
         PeriodicImage m;
+        if (code == 0) return m;
         int c = code - 1;
         for (int d = 0; d < Dim; ++d) {
             m.shift[static_cast<std::size_t>(d)] = c % 3 - 1;
@@ -51,13 +66,7 @@ struct PeriodicImage {
         return m;
     }
     // x moved by the shift as the serial cell list's query moves a neighbour: x + (+-period).
-    Vector<Dim> moved(Vector<Dim> x, const CellList<Dim>& cells) const
-    {
-        for (int d = 0; d < Dim; ++d)
-            if (const int k = shift[static_cast<std::size_t>(d)])
-                x[d] = x[d] + (k > 0 ? cells.period(d) : -cells.period(d));
-        return x;
-    }
+    Vector<Dim> moved(Vector<Dim> x, const CellList<Dim>& cells) const { return movedBy<Dim>(x, shift, cells); }
 };
 
 // Every image of a point along the periodic axes (the point itself first).
@@ -78,19 +87,35 @@ std::vector<PeriodicImage<Dim>> periodicImages(const CellList<Dim>& cells)
     return images;
 }
 
+// Along a periodic axis a process also takes the copies near its box moved by a period, as if
+// its box were there too: a particle it owns that crosses the period within the ghosts' life is
+// wrapped to the other end (as the serial run wraps it), and finds its neighbours there.
 template <int Dim>
 class GhostSelection {
 public:
     GhostSelection(const std::vector<Box>& boxes, const Vector<Dim>& domainMin, const Vector<Dim>& domainMax,
                    const CellList<Dim>& cells, double halo)
-        : parts_(boxes), images_(periodicImages(cells)), cells_(cells), halo_(halo)
+        : images_(periodicImages(cells)), cells_(cells), halo_(halo)
     {
-        for (Box& b : parts_)
+        for (Box b : boxes) {
             for (int d = 0; d < Dim; ++d) {
                 const std::size_t k = static_cast<std::size_t>(d);
                 b.lower[k] = std::max(b.lower[k], domainMin[d]);
                 b.upper[k] = std::min(b.upper[k], domainMax[d]);
             }
+            std::vector<Box> moved;
+            for (const PeriodicImage<Dim>& image : images_) {
+                Box m = b;
+                for (int d = 0; d < Dim; ++d)
+                    if (const int shift = image.shift[static_cast<std::size_t>(d)]) {
+                        const std::size_t k = static_cast<std::size_t>(d);
+                        m.lower[k] += shift * cells.period(d);
+                        m.upper[k] += shift * cells.period(d);
+                    }
+                moved.push_back(m);
+            }
+            parts_.push_back(std::move(moved));
+        }
     }
 
     // f(process, imageCode) for each copy of a particle at x owned by `owner`.
@@ -101,13 +126,17 @@ public:
             const Vector<Dim> y = image.moved(x, cells_);
             const std::uint8_t code = image.code();
             for (std::size_t r = 0; r < parts_.size(); ++r)
-                if ((code != 0 || static_cast<int>(r) != owner) && parts_[r].near(y.data(), Dim, halo_))
-                    f(static_cast<int>(r), code);
+                if ((code != 0 || static_cast<int>(r) != owner) && near(parts_[r], y)) f(static_cast<int>(r), code);
         }
     }
 
 private:
-    std::vector<Box> parts_;
+    bool near(const std::vector<Box>& part, const Vector<Dim>& y) const
+    {
+        return std::any_of(part.begin(), part.end(), [&](const Box& b) { return b.near(y.data(), Dim, halo_); });
+    }
+
+    std::vector<std::vector<Box>> parts_; // each process's box cut to the domain, and its periodic images
     std::vector<PeriodicImage<Dim>> images_;
     const CellList<Dim>& cells_;
     double halo_;

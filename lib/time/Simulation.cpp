@@ -260,13 +260,20 @@ void Simulation<Dim>::checkParticles() const
     failIfAny(message);
 }
 
+// The fluid back into the domain along the periodic axes.
+template <int Dim>
+void Simulation<Dim>::wrapFluid()
+{
+    if (cells_.hasPeriodicAxes())
+        parallelFor(particles_.fluid(), [&](std::size_t i) { cells_.wrap(particles_.position[i]); });
+}
+
 template <int Dim>
 void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
 {
     {
         const PhaseTimer timer(phases_.neighbourSearch);
-        if (cells_.hasPeriodicAxes())
-            parallelFor(particles_.fluid(), [&](std::size_t i) { cells_.wrap(particles_.position[i]); });
+        wrapFluid();
         if (decomposed()) refreshGhosts();
         buildCells();
     }
@@ -448,8 +455,7 @@ void Simulation<Dim>::shiftParticles(double dt)
             if (!shifting.on()) return;
             {
                 const PhaseTimer timer(phases_.neighbourSearch);
-                if (cells_.hasPeriodicAxes())
-                    parallelFor(particles_.fluid(), [&](std::size_t i) { cells_.wrap(particles_.position[i]); });
+                wrapFluid();
                 if (decomposed()) refreshGhosts();
                 buildCells();
             }

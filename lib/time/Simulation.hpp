@@ -130,6 +130,7 @@ public:
 private:
     void reorderParticles();
     void evaluateRates(RateFields<Dim>& rates);
+    void wrapFluid();
     void updatePressure();
     void shiftParticles(double dt);
     void dropLeavingParticles();
@@ -149,6 +150,8 @@ private:
     void refreshGhosts();
     std::optional<std::size_t> setCellWindow();
     void placeImages();
+    std::array<int, Dim> ghostShift(const Halo::Image& ghost) const;
+    void countWraps();
     void checkDisplacement();
     template <class Op>
     void forEachStateField(Op&& op);
@@ -203,6 +206,7 @@ private:
     std::vector<Vector<Dim>> selectionStart_; // owned particles' positions when the ghosts were chosen
     double selectionTime_ = 0.0;              // the time they were chosen
     double movedSinceSelection_ = 0.0;        // the largest move since then, over all processes
+    std::vector<std::array<int, Dim>> wraps_; // the periods each particle was wrapped by since then (countWraps)
     std::vector<std::array<std::int64_t, Dim>> cellCoordinates_; // each particle's global cell
     int balanceEvery_ = 0;
     double balanceThreshold_ = 1.1;

@@ -143,6 +143,7 @@ void Simulation<Dim>::addGhosts()
         });
     halo_.plan(communicator_, fluidTo, wallsTo, p.fluidCount, p.size());
     forEachStateField([&](auto& field) { halo_.add(communicator_, field); });
+    wraps_.assign(cells_.hasPeriodicAxes() ? p.size() : 0, std::array<int, Dim>{});
     placeImages();
     p.fluidCount += halo_.ghostFluid();
     p.ghostFluid = halo_.ghostFluid();
@@ -154,9 +155,7 @@ void Simulation<Dim>::addGhosts()
                            p.position.begin() + static_cast<std::ptrdiff_t>(p.walls().end));
 }
 
-// Migrate and choose the ghosts again at this step's start? Always along periodic axes, where a
-// particle that crosses the period is wrapped to the other end (and its images with it); when
-// the balance is due; else once a
+// Migrate and choose the ghosts again at this step's start? When the balance is due; else once a
 // particle moved a quarter of the skin since the last choice, so that the next step has another
 // quarter before checkDisplacement stops the run (a step moves a particle by v dt < maxCo h v / c0,
 // a few hundredths of h).
@@ -164,7 +163,7 @@ template <int Dim>
 bool Simulation<Dim>::redistributionDue() const
 {
     const bool balanceDue = balanceEvery_ > 0 && step_ > 0 && step_ % balanceEvery_ == 0;
-    return cells_.hasPeriodicAxes() || balanceDue || movedSinceSelection_ > 0.25 * skin_;
+    return balanceDue || movedSinceSelection_ > 0.25 * skin_;
 }
 
 template <int Dim>
@@ -191,13 +190,50 @@ void Simulation<Dim>::redistribute()
     addGhosts();
 }
 
-// The ghosts that are periodic images, moved from their owner's position to the image's.
+// The periods each owned fluid particle was wrapped by since the ghosts were chosen, from its
+// move since then: along a periodic axis the move is less than half the skin, far less than half
+// a period, so the nearest whole number of periods is the wrap. (Counted from the positions, not
+// at each wrap: an integrator that starts its step again from the saved positions undoes wraps.)
+template <int Dim>
+void Simulation<Dim>::countWraps()
+{
+    if (wraps_.empty()) return;
+    auto& x = particles_.position;
+    parallelFor(particles_.fluid(), [&](std::size_t i) {
+        for (int d = 0; d < Dim; ++d)
+            wraps_[i][static_cast<std::size_t>(d)] =
+                cells_.isPeriodic(d)
+                    ? static_cast<int>(std::lround((selectionStart_[i][d] - x[i][d]) / cells_.period(d)))
+                    : 0;
+    });
+}
+
+// The shift, in periods, from a ghost's owner's particle to where this process sees it: the
+// image's own shift, plus the periods the owner wrapped the particle by since the ghosts were
+// chosen (the copy stays where it was chosen, as the serial run sees the particle from there).
+// An image of this process's own particle that the wrap brought onto the particle itself stands
+// for where the particle was before the wrap instead.
+template <int Dim>
+std::array<int, Dim> Simulation<Dim>::ghostShift(const Halo::Image& ghost) const
+{
+    std::array<int, Dim> k = PeriodicImage<Dim>::of(ghost.image).shift;
+    if (wraps_.empty()) return k;
+    const std::array<int, Dim>& w = wraps_[ghost.slot];
+    bool onItself = true;
+    for (std::size_t d = 0; d < static_cast<std::size_t>(Dim); ++d) {
+        k[d] += w[d];
+        onItself = onItself && k[d] == 0;
+    }
+    return ghost.self && onItself && ghost.image != 0 ? w : k;
+}
+
+// The ghosts that are periodic images, or whose owner wrapped them, moved from their owner's
+// position to where this process sees them.
 template <int Dim>
 void Simulation<Dim>::placeImages()
 {
-    for (const Halo::Image& image : halo_.images())
-        particles_.position[image.slot] =
-            PeriodicImage<Dim>::of(image.image).moved(particles_.position[image.slot], cells_);
+    for (const Halo::Image& ghost : wraps_.empty() ? halo_.images() : halo_.arrivals())
+        particles_.position[ghost.slot] = movedBy<Dim>(particles_.position[ghost.slot], ghostShift(ghost), cells_);
 }
 
 template <int Dim>
@@ -208,6 +244,10 @@ void Simulation<Dim>::refreshGhosts()
         if (communicator_.any(!field.empty())) halo_.forward(communicator_, field);
     };
     forward(p.position);
+    if (!wraps_.empty()) {
+        countWraps();
+        halo_.forward(communicator_, wraps_);
+    }
     placeImages();
     forward(p.velocity);
     forward(p.normal);
@@ -238,11 +278,11 @@ std::optional<std::size_t> Simulation<Dim>::setCellWindow()
                 outside = i;
         }
     halo_.forward(communicator_, cellCoordinates_);
-    for (const Halo::Image& image : halo_.images()) {
-        const PeriodicImage<Dim> m = PeriodicImage<Dim>::of(image.image);
+    for (const Halo::Image& ghost : wraps_.empty() ? halo_.images() : halo_.arrivals()) {
+        const std::array<int, Dim> k = ghostShift(ghost);
         for (int d = 0; d < Dim; ++d)
-            cellCoordinates_[image.slot][static_cast<std::size_t>(d)] +=
-                m.shift[static_cast<std::size_t>(d)] * cells_.cellsAlong(d);
+            cellCoordinates_[ghost.slot][static_cast<std::size_t>(d)] +=
+                k[static_cast<std::size_t>(d)] * cells_.cellsAlong(d);
     }
     std::array<std::int64_t, Dim> first, last;
     first.fill(std::numeric_limits<std::int64_t>::max());
@@ -264,9 +304,13 @@ void Simulation<Dim>::checkDisplacement()
     double largest = 0.0;
     std::size_t at = 0;
     const std::size_t ownedFluid = p.fluid().end;
+    countWraps();
     for (std::size_t k = 0; k < selectionStart_.size(); ++k) {
         const std::size_t i = k < ownedFluid ? k : p.walls().begin + (k - ownedFluid);
-        const double moved = (p.position[i] - selectionStart_[k]).norm();
+        Vector<Dim> x = p.position[i];
+        if (!wraps_.empty()) // where the particle would be without its wraps
+            for (int d = 0; d < Dim; ++d) x[d] += wraps_[i][static_cast<std::size_t>(d)] * cells_.period(d);
+        const double moved = (x - selectionStart_[k]).norm();
         if (!(moved <= largest)) { // a NaN too
             largest = moved;
             at = i;
@@ -385,6 +429,8 @@ template void Simulation<2>::redistribute();
 template void Simulation<2>::refreshGhosts();
 template std::optional<std::size_t> Simulation<2>::setCellWindow();
 template void Simulation<2>::placeImages();
+template void Simulation<2>::countWraps();
+template std::array<int, 2> Simulation<2>::ghostShift(const Halo::Image&) const;
 template void Simulation<2>::checkDisplacement();
 template const ParticleSet<2>& Simulation<2>::allParticles();
 template std::string Simulation<2>::describeDecomposition();
@@ -399,6 +445,8 @@ template void Simulation<3>::redistribute();
 template void Simulation<3>::refreshGhosts();
 template std::optional<std::size_t> Simulation<3>::setCellWindow();
 template void Simulation<3>::placeImages();
+template void Simulation<3>::countWraps();
+template std::array<int, 3> Simulation<3>::ghostShift(const Halo::Image&) const;
 template void Simulation<3>::checkDisplacement();
 template const ParticleSet<3>& Simulation<3>::allParticles();
 template std::string Simulation<3>::describeDecomposition();

@@ -11,6 +11,8 @@ and split, and a run restarts on any process count.
             the lid) and heatConductionWalls (mirrored wall temperature): np 2 and np 3 (rcb)
   periodic  poiseuille and couette (a periodic axis, the moving plate): np 2 and np 3 cut across
             the periodic axis (simple, n = (np 1)), so that periodic images cross processes
+  periodicCrossing  poiseuille with its fluid at 1 cm/s along the periodic axis, so that particles
+            cross the period while the ghosts serve: np 2 and np 3 against serial
   errors    np 2 without -parallel, and numberOfSubdomains other than np: exit status 1, one message;
             an unstable run: exit status 2, one message, the last good state written
 The argument picks one; ctest runs each as its own test (label mpi, one at a time)."""
@@ -180,6 +182,30 @@ def test_periodic():
             check(centre[0] == centre[1], f"{name} np {processes}: the probe's centre.dat is the serial run's")
 
 
+def through_flow(case):
+    """The Poiseuille channel with all of its fluid moving at 1 cm/s along the periodic axis: in
+    0.02 s the fluid within 0.2 mm of the channel's end (0.5 mm long) crosses it."""
+    path = f"{case}/0/U"
+    text = open(path).read().replace("uniform (0 0)", "uniform (0.01 0)")
+    open(path, "w").write(text)
+
+
+def test_periodic_crossing():
+    """Particles that cross the periodic boundary while the ghosts serve: the owner wraps them to
+    the other end as the serial run does, its ghosts (and its images of its own particles) follow."""
+    args = ["-set", "controlDict/endTime=0.02", "-set", "controlDict/writeInterval=0.02"]
+    serial = case_copy("parallelCrossing", "tutorials/poiseuille", through_flow)
+    run("wcsph", serial, *args)
+    last = time_directories(serial)[-1]
+    for processes in (2, 3):
+        case = case_copy(f"parallelCrossing{processes}", "tutorials/poiseuille", through_flow)
+        log = run_parallel(case, processes, "-parallel", *args,
+                           decomposition=f"numberOfSubdomains: {processes}\nmethod: simple\ncoeffs: {{ n: ({processes} 1) }}\n")
+        chosen, steps = map(int, re.search(r"Ghosts chosen again .* at (\d+) of (\d+) steps", log).groups())
+        check(chosen < steps, f"crossing np {processes}: the ghosts served several steps ({chosen} choices in {steps} steps)")
+        same_state(serial, case, last, f"crossing np {processes} (fluid through the periodic boundary)")
+
+
 def test_errors():
     case = case_copy("parallelErrors", "tutorials/damBreak", lambda case: None)
     log = run_parallel(case, 2, expect=1)
@@ -201,5 +227,6 @@ def test_errors():
         read_state(f"{case}/constant/particles.h5")["id"])), f"the last good state holds every particle ({total}), once")
 
 
-{"damBreak": test_dam_break, "restart": test_restart, "cavity": test_cavity, "periodic": test_periodic, "verlet": test_verlet,
+{"damBreak": test_dam_break, "restart": test_restart, "cavity": test_cavity, "periodic": test_periodic,
+     "periodicCrossing": test_periodic_crossing, "verlet": test_verlet,
  "errors": test_errors}[sys.argv[1]]()
