@@ -2,8 +2,9 @@
 run's state.h5 bit for bit (sorted by id: every dataset, time and step), for any process count
 and split, and a run restarts on any process count.
   damBreak  the dam break at dx = 0.01 (20,000 fluid and 3,200 wall particles) to 0.05 s: np 2
-            (rcb), np 3 (rcb, re-split every 5 steps), np 2 (hierarchical, cut along y); the
-            surge front's .dat file and the .vtp's points and 'processor' field too
+            (rcb), np 3 (rcb, re-split every 5 steps), np 2 (hierarchical, cut along y), np 2 of
+            2 OpenMP threads each; the .dat files of surgeFront, fieldStatistics and columnHeight,
+            and the .vtp's points and 'processor' field too
   restart   serial to 0.0125 s, np 2 to 0.0375 s, serial to 0.05 s against the run straight through
   verlet    the same restart with the Verlet integrator (whose fields one step back travel with the
             particles and go through state.h5), and np 3 straight through
@@ -30,14 +31,16 @@ if os.geteuid() == 0:  # CI runs as root, which OpenMPI refuses unless told
     ENV.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 
-def run_parallel(case, processes, *args, expect=0, decomposition=None):
-    """wcsph on `processes` processes (system/decomposeParDict written from decomposition)."""
+def run_parallel(case, processes, *args, expect=0, decomposition=None, threads=1):
+    """wcsph on `processes` processes of `threads` OpenMP threads each (system/decomposeParDict
+    written from decomposition)."""
     if decomposition is not None:
         with open(f"{case}/system/decomposeParDict", "w") as f:
             f.write(decomposition)
-    command = [MPIEXEC, "--oversubscribe", "-np", str(processes), os.path.join(os.environ["MAREA_BIN"], "wcsph"),
-               "-case", case, *args]
-    result = subprocess.run(command, capture_output=True, text=True, timeout=600, env=ENV)
+    command = [MPIEXEC, "--oversubscribe", "-x", f"OMP_NUM_THREADS={threads}", "-np", str(processes),
+               os.path.join(os.environ["MAREA_BIN"], "wcsph"), "-case", case, *args]
+    result = subprocess.run(command, capture_output=True, text=True, timeout=600,
+                            env=dict(ENV, OMP_NUM_THREADS=str(threads)))
     with open(f"{case}/log.wcsph.np{processes}", "w") as log:
         log.write(result.stdout + result.stderr)
     if result.returncode != expect:
@@ -103,12 +106,15 @@ def test_dam_break():
     serial = case_copy("parallelSerial", "tutorials/damBreak", dam_break)
     run("wcsph", serial, *END)
     times = time_directories(serial)
-    for name, processes, decomposition in (
-            ("parallelRcb2", 2, rcb(2)),
-            ("parallelRcb3Balance", 3, rcb(3, "balance: { every: 5, threshold: 1.0 }\n")),
-            ("parallelHierarchical2", 2, "numberOfSubdomains: 2\nmethod: hierarchical\ncoeffs: { n: (1 2), order: yx }\n")):
+    for name, processes, decomposition, threads in (
+            ("parallelRcb2", 2, rcb(2), 1),
+            ("parallelRcb3Balance", 3, rcb(3, "balance: { every: 5, threshold: 1.0 }\n"), 1),
+            ("parallelHierarchical2", 2, "numberOfSubdomains: 2\nmethod: hierarchical\ncoeffs: { n: (1 2), order: yx }\n", 1),
+            ("parallelHybrid2x2", 2, rcb(2), 2)):  # MPI + OpenMP: 2 processes of 2 threads
         case = case_copy(name, "tutorials/damBreak", dam_break)
-        log = run_parallel(case, processes, "-parallel", *END, decomposition=decomposition)
+        log = run_parallel(case, processes, "-parallel", *END, decomposition=decomposition, threads=threads)
+        if threads > 1:
+            check(re.search(rf"^Threads +: {threads}\b", log, re.M) is not None, f"{name}: the log says {threads} threads")
         check(f"Processes   : {processes}" in log, f"{name}: the log names the {processes} processes")
         resplits = int(re.search(r"split again (\d+) times", log).group(1))
         check((resplits > 0) == ("balance" in decomposition), f"{name}: split again {resplits} times")
