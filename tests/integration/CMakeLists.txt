@@ -34,6 +34,13 @@ add_test(NAME benchmarkSmoke COMMAND benchmark -sizes 2000 -steps 3 -warmup 1 -r
 set_tests_properties(benchmarkSmoke PROPERTIES LABELS integration ENVIRONMENT OMP_NUM_THREADS=1)
 add_test(NAME benchmarkSmoke3D COMMAND benchmark -3d -sizes 2000 -steps 3 -warmup 1 -repeats 1)
 set_tests_properties(benchmarkSmoke3D PROPERTIES LABELS integration ENVIRONMENT OMP_NUM_THREADS=1)
+# The benchmark on 2 processes (the dam break's decomposeParDict): runs, and prints one row.
+add_test(NAME benchmarkSmokeParallel
+         COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 2 $<TARGET_FILE:benchmark> -parallel -sizes 2000 -steps 3
+                 -warmup 1 -repeats 1)
+set_tests_properties(benchmarkSmokeParallel PROPERTIES LABELS "integration;mpi" RUN_SERIAL ON TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "Processes   : 2"
+                     ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 marea_add_case_test(heatConduction test_heatConduction.py validation)
 marea_add_case_test(heatConductionWalls test_heatConductionWalls.py validation)
 marea_add_case_test(reordering test_reordering.py integration)

@@ -9,11 +9,14 @@
 //             [-output] [-case DIR | -3d]
 #include "case/CaseSetup.hpp"
 #include "case/CommandLine.hpp"
+#include "case/DecomposeParDict.hpp"
 #include "case/ParticleDict.hpp"
 #include "core/ThreadWaiting.hpp"
 #include "formulation/InitialConditions.hpp"
 #include "geometry/ParticleGenerator.hpp"
 #include "neighbours/CellList.hpp"
+#include "parallel/Communicator.hpp"
+#include "parallel/MpiSession.hpp"
 #include "particles/ParticleSetIO.hpp"
 #include "sph/KernelRegistry.hpp"
 #include "time/Simulation.hpp"
@@ -57,6 +60,7 @@ struct Options {
     std::string integrator;
     bool output = false;
     bool threeD = false;
+    bool parallel = false;
     fs::path caseDir;
 };
 
@@ -279,6 +283,13 @@ SizeResult runSize(const Options& options, const CaseSetup& caseSetup, ParticleS
     for (int k = 0; k < 4; ++k) result.share[k] = all > 0.0 ? parts[k] / all : 0.0;
     if (!writes.empty()) result.writeSeconds = median(writes);
     result.peakBytes = procStatusBytes("VmHWM");
+    const Communicator processes;
+    if (processes.parallel()) {
+        // Every process's memory, summed, against all the particles; the others' figures are the
+        // master's (the steps keep the processes in step).
+        result.peakBytes = static_cast<long long>(processes.sum(static_cast<std::size_t>(result.peakBytes)));
+        result.baselineBytes = static_cast<long long>(processes.sum(static_cast<std::size_t>(result.baselineBytes)));
+    }
     return result;
 }
 
@@ -338,7 +349,7 @@ std::string mega(double v)
     return fmt::format("{:.3f}", v / 1e6);
 }
 
-void printHeader(const Options& options, const CaseSetup& setup, const ParticleSettings& settings)
+void printHeader(const Options& options, const CaseSetup& setup, const ParticleSettings& settings, int processes)
 {
     const IntegratorChoice integrator = readIntegratorChoice(setup.schemes.dict);
     fmt::print("marea {} benchmark: {}D case {}\n", MAREA_VERSION, settings.dimension, options.caseDir.string());
@@ -356,6 +367,9 @@ void printHeader(const Options& options, const CaseSetup& setup, const ParticleS
     fmt::print("Run         : {} warm-up steps, then {} repeats of {} steps{}; figures are medians of the repeats\n",
                options.warmup, options.repeats, options.steps,
                options.output ? ", one time directory written after each repeat" : "");
+    if (processes > 1)
+        fmt::print("Processes   : {} (system/decomposeParDict of the case), thr threads each; B/p sums their memory\n",
+                   processes);
     fmt::print("Columns     : particle-steps/s counts fluid + wall particles; pairs/s = fluid-particle neighbours\n"
                "              within the support x rate evaluations; shares of nbr search / pair loops /\n"
                "              integration / output; B/p = (VmHWM - RSS before generation) / particles\n\n");
@@ -474,6 +488,9 @@ int main(int argc, char** argv)
     app.add_option("--integrator", options.integrator, "default: the case's")
         ->check(CLI::IsMember({"predictorCorrector", "symplectic", "verlet"}));
     app.add_flag("--output", options.output, "also time writing one time directory (vtp + state.h5) per repeat");
+    app.add_flag("--parallel", options.parallel,
+                 "run on the processes mpirun started, split as the case's system/decomposeParDict says "
+                 "(mpirun -np 2 benchmark -parallel; docs/parallel.md); B/p then sums every process's memory");
     auto* caseOption = app.add_option("--case", options.caseDir,
                                       "the case that gives the formulation and geometry, 2D or 3D (default: "
                                       "<repo>/tutorials/damBreak)");
@@ -483,7 +500,7 @@ int main(int argc, char** argv)
         ->excludes(caseOption);
     auto arguments = openFoamStyleArguments(argc, argv,
                                             {"sizes", "steps", "warmup", "repeats", "threads", "threads-scan",
-                                             "integrator", "output", "case", "3d", "help"});
+                                             "integrator", "output", "case", "3d", "parallel", "help"});
     auto pointers = argumentPointers(arguments);
     try {
         app.parse(static_cast<int>(arguments.size()), pointers.data());
@@ -491,6 +508,12 @@ int main(int argc, char** argv)
         return app.exit(e);
     }
 
+    std::optional<MpiSession> mpi;
+    if (options.parallel) mpi.emplace(argc, argv);
+    const Communicator processes;
+    // With several processes the master alone prints; each size runs in the processes themselves
+    // (MPI does not survive a fork), one after another, so VmHWM is the largest size's so far.
+    if (!processes.isMaster() && !std::freopen("/dev/null", "w", stdout)) return 1;
     try {
         if (options.caseDir.empty()) options.caseDir = defaultCase(options.threeD);
         const ParticleSettings settings = readParticleDict(options.caseDir);
@@ -498,15 +521,29 @@ int main(int argc, char** argv)
         OverrideMap overrides;
         if (!options.integrator.empty()) addOverride(overrides, "sphSchemes/integrator/type=" + options.integrator);
         CaseSetup setup = readCase(options.caseDir, settings.dimension, overrides);
+        if (options.parallel) {
+            setup.decomposition = readDecomposeParDict(options.caseDir, settings.dimension, {});
+            if (setup.decomposition->subdomains != processes.size())
+                throw std::runtime_error(fmt::format(
+                    "{}/{}: numberOfSubdomains is {}, but mpirun started {} processes: start as many as it says",
+                    options.caseDir.string(), decomposeParDictName, setup.decomposition->subdomains, processes.size()));
+        }
 
         std::vector<int> threadCounts = options.threadsScan;
         if (threadCounts.empty()) threadCounts.push_back(options.threads);
-        printHeader(options, setup, settings);
+        printHeader(options, setup, settings, processes.size());
         std::vector<SizeResult> results;
         bool failed = false;
         for (const int threads : threadCounts)
             for (const long long size : options.sizes) {
-                const auto r = measureInChild(options, setup, settings, rho0, size, threads);
+                std::optional<SizeResult> r;
+                if (processes.parallel()) {
+                    if (threads > 0) omp_set_num_threads(threads);
+                    r = settings.dimension == 3 ? runSize<3>(options, setup, settings, rho0, size)
+                                                : runSize<2>(options, setup, settings, rho0, size);
+                } else {
+                    r = measureInChild(options, setup, settings, rho0, size, threads);
+                }
                 if (!r) {
                     failed = true;
                     continue;
@@ -525,6 +562,7 @@ int main(int argc, char** argv)
         return 0;
     } catch (const std::exception& e) {
         std::cerr << "\n--> benchmark error: " << e.what() << "\n";
+        if (processes.parallel()) MpiSession::abort(1); // the others may wait in a collective
         return 1;
     }
 }
