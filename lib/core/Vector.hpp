@@ -10,12 +10,13 @@ namespace marea {
 template <int Dim>
 using Vector = Eigen::Matrix<double, Dim, 1>;
 
-// The first Dim numbers of v (a dictionary's or a file's list) as a vector.
-template <int Dim>
-Vector<Dim> vectorOf(const std::vector<double>& v)
+// The first Dim numbers of v (a dictionary's or a file's list, a std::array) as a vector; zeros
+// past the end of a shorter v (a case without gravity).
+template <int Dim, class Numbers = std::vector<double>>
+Vector<Dim> vectorOf(const Numbers& v)
 {
-    Vector<Dim> out;
-    for (int d = 0; d < Dim; ++d) out[d] = v[static_cast<std::size_t>(d)];
+    Vector<Dim> out = Vector<Dim>::Zero();
+    for (int d = 0; d < Dim && static_cast<std::size_t>(d) < v.size(); ++d) out[d] = v[static_cast<std::size_t>(d)];
     return out;
 }
 

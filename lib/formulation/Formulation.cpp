@@ -16,14 +16,6 @@ std::string describeModel(const Variant& v)
     return std::visit([](const auto& m) { return m.describe(); }, v);
 }
 
-template <int Dim>
-Vector<Dim> toVector(const std::vector<double>& v)
-{
-    Vector<Dim> out = Vector<Dim>::Zero();
-    for (int d = 0; d < Dim && static_cast<std::size_t>(d) < v.size(); ++d) out[d] = v[static_cast<std::size_t>(d)];
-    return out;
-}
-
 } // namespace
 
 template <int Dim>
@@ -73,7 +65,7 @@ Formulation<Dim> makeFormulation(const CaseSetup& setup, double dx, double h, co
     f.kernel = makeKernel<Dim>(f.models.kernel, h);
     PairTerms<Dim>& t = f.terms;
     t.eta2 = 0.01 * h * h;
-    t.gravity = toVector<Dim>(setup.gravity);
+    t.gravity = vectorOf<Dim>(setup.gravity);
     t.xsphEpsilon = f.models.xsphEpsilon;
     t.backgroundPressure = f.models.backgroundPressure;
     t.wallPressureFloor = t.transportVelocity() ? -f.models.backgroundPressure : 0.0;

@@ -30,10 +30,7 @@ struct FunctionObjectCase {
     template <int Dim>
     Vector<Dim> gravityVector() const
     {
-        Vector<Dim> g = Vector<Dim>::Zero();
-        for (int d = 0; d < Dim && d < static_cast<int>(gravity.size()); ++d)
-            g[d] = gravity[static_cast<std::size_t>(d)];
-        return g;
+        return vectorOf<Dim>(gravity);
     }
 };
 

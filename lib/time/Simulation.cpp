@@ -43,14 +43,6 @@ std::array<bool, Dim> periodicAxes(const DomainBounds& domain)
     return out;
 }
 
-template <int Dim>
-Vector<Dim> toVector(const std::vector<double>& v)
-{
-    Vector<Dim> out;
-    for (int d = 0; d < Dim; ++d) out[d] = v[static_cast<std::size_t>(d)];
-    return out;
-}
-
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point start)
 {
@@ -62,8 +54,8 @@ double secondsSince(Clock::time_point start)
 template <int Dim>
 Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, const DomainBounds& domain,
                             double startTime, long long startStep, bool freshStart)
-    : setup_(setup), particles_(std::move(particles)), domainMin_(toVector<Dim>(domain.min)),
-      domainMax_(toVector<Dim>(domain.max)),
+    : setup_(setup), particles_(std::move(particles)), domainMin_(vectorOf<Dim>(domain.min)),
+      domainMax_(vectorOf<Dim>(domain.max)),
       formulation_(makeFormulation<Dim>(setup, particles_.dx, particles_.h, particles_.regions)),
       integratorChoice_(readIntegratorChoice(setup.schemes.dict)),
       cells_(domainMin_, domainMax_, formulation_.kernelRadius(), periodicAxes<Dim>(domain), 2),

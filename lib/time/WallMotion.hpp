@@ -86,24 +86,17 @@ private:
         double cosTurn = 1.0, sinTurn = 0.0, omega = 0.0, alpha = 0.0;
     };
 
-    static Vector<Dim> toVector(const TimeFunction::Values& v)
-    {
-        Vector<Dim> out;
-        for (int d = 0; d < Dim; ++d) out[d] = v[static_cast<std::size_t>(d)];
-        return out;
-    }
-
     static Kinematics kinematicsOf(const RegionMotion& m, double from, double to)
     {
         Kinematics s;
         if (m.type == MotionType::translation) {
-            s.step = toVector(m.motion.value(to)) - toVector(m.motion.value(from));
-            s.velocity = toVector(m.motion.derivative(to));
-            s.acceleration = toVector(m.motion.secondDerivative(to));
+            s.step = vectorOf<Dim>(m.motion.value(to)) - vectorOf<Dim>(m.motion.value(from));
+            s.velocity = vectorOf<Dim>(m.motion.derivative(to));
+            s.acceleration = vectorOf<Dim>(m.motion.secondDerivative(to));
             return s;
         }
         s.rotates = true;
-        for (int d = 0; d < Dim; ++d) s.origin[d] = m.origin[static_cast<std::size_t>(d)];
+        s.origin = vectorOf<Dim>(m.origin);
         if constexpr (Dim == 3)
             for (int d = 0; d < 3; ++d) s.axis[d] = m.axis[static_cast<std::size_t>(d)];
         const double turn = m.motion.value(to)[0] - m.motion.value(from)[0];

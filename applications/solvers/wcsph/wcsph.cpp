@@ -42,14 +42,6 @@ struct Options {
 };
 
 template <int Dim>
-Vector<Dim> gravityVector(const std::vector<double>& g)
-{
-    Vector<Dim> v;
-    for (int d = 0; d < Dim; ++d) v[d] = g[static_cast<std::size_t>(d)];
-    return v;
-}
-
-template <int Dim>
 int runCase(const CaseSetup& setup, ParticleFileData file, const std::string& commandLine)
 {
     const DomainBounds domain{file.domainMin, file.domainMax, file.periodic};
@@ -62,7 +54,7 @@ int runCase(const CaseSetup& setup, ParticleFileData file, const std::string& co
     if (start.fresh) {
         particles = particleSetFromFile<Dim>(file);
         applyInitialFields(particles, InitialFieldSet{setup.U, setup.p, setup.T}, makeEquationOfState(setup.physics),
-                           gravityVector<Dim>(setup.gravity));
+                           vectorOf<Dim>(setup.gravity));
     } else {
         state = readStartState(start, file);
         // The exact time the state stores: the directory's name is that time rounded.

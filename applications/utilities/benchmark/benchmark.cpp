@@ -226,10 +226,8 @@ SizeResult runSize(const Options& options, const CaseSetup& caseSetup, ParticleS
     setup.control.functions.clear(); // runSteps calls none; building them would write files
 
     ParticleSet<Dim> particles = particleSetFromFile<Dim>(generated);
-    Vector<Dim> gravity;
-    for (int d = 0; d < Dim; ++d) gravity[d] = setup.gravity[static_cast<std::size_t>(d)];
     applyInitialFields(particles, InitialFieldSet{setup.U, setup.p, setup.T}, makeEquationOfState(setup.physics),
-                       gravity);
+                       vectorOf<Dim>(setup.gravity));
     result.fluid = static_cast<long long>(particles.fluidCount);
     result.wall = static_cast<long long>(particles.wallCount());
     const DomainBounds domain{generated.domainMin, generated.domainMax, generated.periodic};

@@ -22,14 +22,6 @@ namespace marea {
 
 namespace {
 
-template <int Dim>
-Vector<Dim> gravityOf(const std::vector<double>& g)
-{
-    Vector<Dim> v;
-    for (int d = 0; d < Dim; ++d) v[d] = g[static_cast<std::size_t>(d)];
-    return v;
-}
-
 // Wall models whose sums take the wall's particles and need them across the whole kernel support;
 // the repulsive models hold the fluid off with a force and need no full rows.
 bool wallsFillTheSupport(const AnyWallModel& walls)
@@ -160,7 +152,7 @@ std::vector<std::string> solverChecks(const CaseSetup& setup, const ParticleFile
     // As wcsph starts: the initial fields on the particles (a region of 0/ that is not one of
     // the case's, an expression that does not evaluate), then the function objects.
     applyInitialFields(particles, InitialFieldSet{setup.U, setup.p, setup.T}, makeEquationOfState(setup.physics),
-                       gravityOf<Dim>(setup.gravity));
+                       vectorOf<Dim>(setup.gravity));
     const double h = file.h > 0.0 ? file.h : settings.h();
     const Formulation<Dim> formulation = makeFormulation<Dim>(setup, file.dx, h, particles.regions);
     const auto objects =

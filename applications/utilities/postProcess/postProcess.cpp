@@ -79,14 +79,6 @@ std::vector<FunctionObjectSettings> selectFunctions(const CaseSetup& setup, cons
                      fmt::format("did you mean '{}'? functions: {}", nearestWord(name, names), fmt::join(names, ", ")));
 }
 
-template <int Dim>
-Vector<Dim> gravityOf(const std::vector<double>& g)
-{
-    Vector<Dim> v;
-    for (int d = 0; d < Dim; ++d) v[d] = g[static_cast<std::size_t>(d)];
-    return v;
-}
-
 // The particles at a written time; at 0 without a state, the start wcsph makes from 0/.
 template <int Dim>
 ParticleSet<Dim> particlesAt(const CaseSetup& setup, const ParticleFileData& file, const TimeDirectory& time)
@@ -95,7 +87,7 @@ ParticleSet<Dim> particlesAt(const CaseSetup& setup, const ParticleFileData& fil
     if (fs::exists(state)) return particleSetFromState<Dim>(readStateFile(state));
     ParticleSet<Dim> particles = particleSetFromFile<Dim>(file);
     const AnyEquationOfState eos = makeEquationOfState(setup.physics);
-    applyInitialFields(particles, InitialFieldSet{setup.U, setup.p, setup.T}, eos, gravityOf<Dim>(setup.gravity));
+    applyInitialFields(particles, InitialFieldSet{setup.U, setup.p, setup.T}, eos, vectorOf<Dim>(setup.gravity));
     std::visit(
         [&](const auto& e) {
             for (std::size_t i = 0; i < particles.size(); ++i) particles.pressure[i] = e.pressure(particles.density[i]);
