@@ -34,6 +34,19 @@ struct SchemeModels {
     {
         return std::visit([](const auto& m) { return m.maxTimeStep(); }, energy);
     }
+    // Do the wall model (initialise, beforeRates) and the energy model (beforeRates) sum the fluid
+    // around the wall particles at a fresh start / before every evaluation? The solver then lists
+    // the fluid alone for them (sph/walls/WallModel.hpp).
+    bool fluidCellsAtStart() const
+    {
+        return std::visit([](const auto& m) { return m.fluidCellsAtStart(); }, walls);
+    }
+    bool fluidCellsBeforeRates() const
+    {
+        return std::visit(
+            [](const auto& w, const auto& e) { return w.fluidCellsBeforeRates() || e.fluidCellsBeforeRates(); }, walls,
+            energy);
+    }
 };
 
 // sphSchemes as the models it names; context gives them the case's numbers.

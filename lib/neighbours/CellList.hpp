@@ -78,6 +78,20 @@ public:
         cellStart_.assign(static_cast<std::size_t>(cellCount_) + 1, 0);
     }
 
+    // Lists the window of other, a list of the same grid, from now on: a second list of some of
+    // the particles (CellList::buildFirst) then puts them in the cells the first one does.
+    void setWindowAs(const CellList& other)
+    {
+        std::array<std::int64_t, Dim> first, last;
+        for (int d = 0; d < Dim; ++d) {
+            if (other.cells_[d] != cells_[d] || other.unwrapped_ != unwrapped_)
+                throw std::invalid_argument("CellList::setWindowAs: a list of another grid");
+            first[static_cast<std::size_t>(d)] = other.offset_[d];
+            last[static_cast<std::size_t>(d)] = other.offset_[d] + other.window_[d] - 1;
+        }
+        setWindow(first, last);
+    }
+
     // From now on the periodic axes are not wrapped by the queries: the caller provides the
     // periodic images as particles (a domain decomposition's ghosts) and their cells (build with
     // cells). periodic() is then false; wrap() still brings points back into the domain.
@@ -117,8 +131,20 @@ public:
     std::optional<std::size_t> build(const std::vector<Vector<Dim>>& x, const std::vector<std::int64_t>* ids = nullptr,
                                      const std::vector<std::array<std::int64_t, Dim>>* givenCells = nullptr)
     {
+        return buildFirst(x.size(), x, ids, givenCells);
+    }
+
+    // As build(), listing only the particles [0, count) of x: the fluid of a particle set, which
+    // comes first, for the walls' queries that sum the fluid alone. Each cell holds the same
+    // particles as a build() of all of x, less those from count on, in the same order (by id, or
+    // index), so such a query meets the fluid in the same order as through the full list.
+    std::optional<std::size_t> buildFirst(std::size_t count, const std::vector<Vector<Dim>>& x,
+                                          const std::vector<std::int64_t>* ids = nullptr,
+                                          const std::vector<std::array<std::int64_t, Dim>>* givenCells = nullptr)
+    {
+        if (count > x.size()) throw std::invalid_argument("CellList::buildFirst: more particles than positions");
         positions_ = &x;
-        const std::size_t n = x.size();
+        const std::size_t n = count;
         cellOf_.resize(n);
         sorted_.resize(n);
         // The cell of each particle in parallel (the first particle outside, if any, is the

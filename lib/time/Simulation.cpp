@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <ostream>
+#include <stdexcept>
 
 namespace marea {
 
@@ -51,6 +52,13 @@ Vector<Dim> toVector(const std::vector<double>& v)
     return out;
 }
 
+// The grid of the neighbour search: the domain in cells of half the kernel's support.
+template <int Dim>
+CellList<Dim> cellListOf(const DomainBounds& domain, double radius)
+{
+    return CellList<Dim>(toVector<Dim>(domain.min), toVector<Dim>(domain.max), radius, periodicAxes<Dim>(domain), 2);
+}
+
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point start)
 {
@@ -66,10 +74,9 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
       domainMax_(toVector<Dim>(domain.max)),
       formulation_(makeFormulation<Dim>(setup, particles_.dx, particles_.h, particles_.regions)),
       integratorChoice_(readIntegratorChoice(setup.schemes.dict)),
-      cells_(domainMin_, domainMax_, formulation_.kernelRadius(), periodicAxes<Dim>(domain), 2),
-      integrator_(integratorChoice_.make<Dim>()), reorderEvery_(setup.control.reorderEvery),
-      dropLeaving_(setup.control.dropLeavingParticles), damping_(setup.damping), time_(startTime), step_(startStep),
-      deltaT_(setup.control.deltaT)
+      cells_(cellListOf<Dim>(domain, formulation_.kernelRadius())), integrator_(integratorChoice_.make<Dim>()),
+      reorderEvery_(setup.control.reorderEvery), dropLeaving_(setup.control.dropLeavingParticles),
+      damping_(setup.damping), time_(startTime), step_(startStep), deltaT_(setup.control.deltaT)
 {
     if (decomposed()) {
         refuseUndecomposable(domain);
@@ -105,17 +112,23 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
     }
     if (decomposed()) addGhosts();
     updatePressure();
+    const bool fluidCellsAtStart = freshStart && formulation_.models.fluidCellsAtStart();
+    if (fluidCellsAtStart || formulation_.models.fluidCellsBeforeRates()) {
+        fluidCells_.emplace(cellListOf<Dim>(domain, formulation_.kernelRadius()));
+        if (cells_.hasPeriodicAxes() && !cells_.periodic()) fluidCells_->unwrap(); // as cells_ (decomposed)
+    }
     if (freshStart) {
         // The wall model's start (the virtual walls' hydrostatic density).
         buildCells();
         std::visit(
             [&](const auto& walls, const auto& kernel, const auto& eos) {
-                walls.initialise(particles_, cells_, kernel, eos, formulation_.terms.gravity);
+                walls.initialise(particles_, fluidCells(), kernel, eos, formulation_.terms.gravity);
             },
             formulation_.models.walls, formulation_.kernel, formulation_.eos);
         if (decomposed()) halo_.forward(communicator_, particles_.density);
         updatePressure();
     }
+    if (!formulation_.models.fluidCellsBeforeRates()) fluidCells_.reset(); // the start's only
 }
 
 template <int Dim>
@@ -177,7 +190,16 @@ void Simulation<Dim>::buildCells()
         outside = cells_.build(particles_.position, &particles_.id);
     else if (outside = setCellWindow(); !outside)
         outside = cells_.build(particles_.position, &particles_.id, &cellCoordinates_);
-    if (!communicator_.any(outside.has_value())) return;
+    if (!communicator_.any(outside.has_value())) {
+        // The fluid alone, in the same cells (and window) as above, so it cannot fall outside.
+        if (fluidCells_) {
+            if (decomposed()) fluidCells_->setWindowAs(cells_);
+            if (fluidCells_->buildFirst(particles_.fluidCount, particles_.position, &particles_.id,
+                                        decomposed() ? &cellCoordinates_ : nullptr))
+                throw std::logic_error("the fluid's cell list lost a particle the full one holds");
+        }
+        return;
+    }
     checkParticles(); // names the fluid particle that left
     std::optional<std::string> message;
     if (outside) {
@@ -282,11 +304,13 @@ void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
     // wall's extrapolation, the mirrored wall temperature).
     std::visit(
         [&](const auto& walls, const auto& kernel, const auto& eos) {
-            walls.beforeRates(particles_, cells_, kernel, eos, f.terms.gravity, f.terms.wallPressureFloor, walls_);
+            walls.beforeRates(particles_, fluidCells(), kernel, eos, f.terms.gravity, f.terms.wallPressureFloor,
+                              walls_);
         },
         f.models.walls, f.kernel, f.eos);
-    std::visit([&](const auto& energy, const auto& kernel) { energy.beforeRates(particles_, cells_, kernel, walls_); },
-               f.models.energy, f.kernel);
+    std::visit(
+        [&](const auto& energy, const auto& kernel) { energy.beforeRates(particles_, fluidCells(), kernel, walls_); },
+        f.models.energy, f.kernel);
     if (ghosts) {
         // What the wall and energy models set on the owned walls, on their ghosts too.
         halo_.forward(communicator_, particles_.density);

@@ -157,6 +157,9 @@ private:
     GatheredHistory gatherHistory();
     void resumeDecomposedIntegrator(const StateFileData& state, Verlet<Dim>& verlet);
     void buildCells();
+    // The list the wall and energy models query the fluid from: of the fluid alone where one of
+    // them asked for it (sph/walls/WallModel.hpp), else the full one.
+    const CellList<Dim>& fluidCells() const { return fluidCells_ ? *fluidCells_ : cells_; }
     double maxFluidSpeed() const;
     // Puts the walls of constant/motionProperties where they are at time t (from wallTime_).
     void moveWallsTo(double t);
@@ -168,6 +171,9 @@ private:
     IntegratorChoice integratorChoice_;
     Communicator communicator_; // the global reductions of the time step
     CellList<Dim> cells_;
+    // The fluid alone ([0, fluidCount): owned and ghost fluid), in cells_'s cells and window, built
+    // with it; only while a model queries it (at a fresh start, before every evaluation).
+    std::optional<CellList<Dim>> fluidCells_;
     RateFields<Dim> rates_;
     AnyIntegrator<Dim> integrator_;
     TimeStepInputs stepInputs_;

@@ -26,6 +26,7 @@ struct NoEnergy {
     static std::vector<std::string> keys() { return {}; }
     static NoEnergy read(const ModelEntries&, const ModelContext&) { return {}; }
     std::string describe() const { return "none"; }
+    bool fluidCellsBeforeRates() const { return false; }
     double maxTimeStep() const { return std::numeric_limits<double>::infinity(); }
     double diffusivity() const { return 0.0; }
     template <int Dim>
@@ -75,11 +76,14 @@ struct HeatConduction {
         t.conduction = true;
         t.conductionScale = 2.0 * k / Cv;
     }
+    // The mirrored wall temperature sums the fluid around each wall particle (fluidCells lists
+    // the fluid; sph/walls/WallModel.hpp).
+    bool fluidCellsBeforeRates() const { return mirroredWalls; }
     template <int Dim, class Kernel>
-    void beforeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel,
+    void beforeRates(const ParticleSet<Dim>& p, const CellList<Dim>& fluidCells, const Kernel& kernel,
                      WallFields<Dim>& walls) const
     {
-        if (mirroredWalls) mirrorWallTemperatures(p, cells, kernel, walls.conducts, walls.conductionTemperature);
+        if (mirroredWalls) mirrorWallTemperatures(p, fluidCells, kernel, walls.conducts, walls.conductionTemperature);
     }
 };
 

@@ -18,16 +18,17 @@
 
 namespace marea {
 
-// conducts and conductionTemperature are indexed like the particles.
+// conducts and conductionTemperature are indexed like the particles. fluidCells lists the fluid,
+// maybe with the walls, which the sums skip (sph/walls/WallModel.hpp).
 template <int Dim, class Kernel>
-void mirrorWallTemperatures(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel,
+void mirrorWallTemperatures(const ParticleSet<Dim>& p, const CellList<Dim>& fluidCells, const Kernel& kernel,
                             const std::vector<std::uint8_t>& conducts, std::vector<double>& conductionTemperature)
 {
     parallelForDynamic(p.walls(), [&](std::size_t w) {
         const double Tw = p.temperature[w];
         double weight = 0.0, excess = 0.0;
         if (conducts[w]) {
-            cells.forEachNeighbour(p.position[w], [&](std::size_t f, const Vector<Dim>&, double r) {
+            fluidCells.forEachNeighbour(p.position[w], [&](std::size_t f, const Vector<Dim>&, double r) {
                 if (!p.isFluid(f)) return;
                 const double W = kernel.value(r);
                 weight += W;

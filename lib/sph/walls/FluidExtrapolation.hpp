@@ -5,7 +5,8 @@
 //   p_w = (sum_f p_f W_wf + b . sum_f rho_f r_wf W_wf) / sum_f W_wf,  v_f = sum_f v_f W_wf / sum_f W_wf,
 // r_wf = x_w - x_f, b the body force (gravity, less the wall's acceleration when it moves),
 // pressures relative to the rest pressure. Both the generalised wall (every
-// evaluation) and the virtual walls' hydrostatic start use it.
+// evaluation) and the virtual walls' hydrostatic start use it. fluidCells lists the fluid (the
+// solver's list of the fluid alone, sph/walls/WallModel.hpp), maybe with walls, which are skipped.
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -21,11 +22,11 @@ struct FluidAroundWall {
 };
 
 template <int Dim, class Kernel>
-FluidAroundWall<Dim> fluidAroundWall(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel,
+FluidAroundWall<Dim> fluidAroundWall(const ParticleSet<Dim>& p, const CellList<Dim>& fluidCells, const Kernel& kernel,
                                      const Vector<Dim>& gravity, double restPressure, std::size_t w)
 {
     FluidAroundWall<Dim> s;
-    cells.forEachNeighbour(p.position[w], [&](std::size_t f, const Vector<Dim>& rwf, double r) {
+    fluidCells.forEachNeighbour(p.position[w], [&](std::size_t f, const Vector<Dim>& rwf, double r) {
         if (!p.isFluid(f)) return;
         const double W = kernel.value(r);
         s.weight += W;

@@ -56,15 +56,16 @@ struct GeneralisedWalls : WallModel {
         t.repulsiveWalls = false;
     }
 
+    bool fluidCellsBeforeRates() const { return true; }
     template <int Dim, class Kernel, class Eos>
-    void beforeRates(ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel, const Eos& eos,
+    void beforeRates(ParticleSet<Dim>& p, const CellList<Dim>& fluidCells, const Kernel& kernel, const Eos& eos,
                      const Vector<Dim>& gravity, double pressureFloor, WallFields<Dim>& walls) const
     {
         const double restPressure = eos.pressure(eos.rho0);
         parallelForDynamic(p.walls(), [&](std::size_t w) {
             const Vector<Dim> body =
                 walls.acceleration.empty() ? gravity : Vector<Dim>(gravity - walls.acceleration[w - p.fluidCount]);
-            const FluidAroundWall<Dim> s = fluidAroundWall(p, cells, kernel, body, restPressure, w);
+            const FluidAroundWall<Dim> s = fluidAroundWall(p, fluidCells, kernel, body, restPressure, w);
             if (s.weight > 0.0) {
                 p.density[w] = eos.gaugeToDensity(std::max(s.gauge / s.weight, pressureFloor - restPressure));
                 walls.viscousVelocity[w] = viscousVelocity<Dim>(s.velocity / s.weight, p.velocity[w], p.normal[w]);

@@ -19,12 +19,12 @@ namespace marea {
 namespace detail {
 
 template <int Dim, class Kernel, class Eos>
-void hydrostaticWallDensity(ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel, const Eos& eos,
+void hydrostaticWallDensity(ParticleSet<Dim>& p, const CellList<Dim>& fluidCells, const Kernel& kernel, const Eos& eos,
                             const Vector<Dim>& gravity)
 {
     const double restPressure = eos.pressure(eos.rho0);
     parallelFor(p.walls(), [&](std::size_t w) {
-        const FluidAroundWall<Dim> s = fluidAroundWall(p, cells, kernel, gravity, restPressure, w);
+        const FluidAroundWall<Dim> s = fluidAroundWall(p, fluidCells, kernel, gravity, restPressure, w);
         const double gauge = s.weight > 0.0 ? std::max(s.gauge / s.weight, 0.0) : 0.0;
         p.density[w] = eos.gaugeToDensity(gauge);
     });
@@ -44,11 +44,12 @@ struct VirtualWalls : WallModel {
         t.wallContinuity = true;
         t.repulsiveWalls = false;
     }
+    bool fluidCellsAtStart() const { return true; }
     template <int Dim, class Kernel, class Eos>
-    void initialise(ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel, const Eos& eos,
+    void initialise(ParticleSet<Dim>& p, const CellList<Dim>& fluidCells, const Kernel& kernel, const Eos& eos,
                     const Vector<Dim>& gravity) const
     {
-        detail::hydrostaticWallDensity(p, cells, kernel, eos, gravity);
+        detail::hydrostaticWallDensity(p, fluidCells, kernel, eos, gravity);
     }
 };
 
@@ -82,11 +83,12 @@ struct VirtualRepulsiveWalls : WallModel {
         t.repulsiveWalls = true;
         t.repulsive = force;
     }
+    bool fluidCellsAtStart() const { return true; }
     template <int Dim, class Kernel, class Eos>
-    void initialise(ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel, const Eos& eos,
+    void initialise(ParticleSet<Dim>& p, const CellList<Dim>& fluidCells, const Kernel& kernel, const Eos& eos,
                     const Vector<Dim>& gravity) const
     {
-        detail::hydrostaticWallDensity(p, cells, kernel, eos, gravity);
+        detail::hydrostaticWallDensity(p, fluidCells, kernel, eos, gravity);
     }
 };
 

@@ -7,8 +7,16 @@
 //   describe()                                    the log's line
 //   configure(PairTerms&)                         wall particles in the sums? density by continuity?
 //                                                 repulsive force?
-//   initialise(particles, cells, kernel, eos, g)  at a fresh start (before the first step)
-//   beforeRates(particles, cells, kernel, eos, g, floor, walls)  before every evaluation
+//   initialise(particles, fluidCells, kernel, eos, g)  at a fresh start (before the first step)
+//   beforeRates(particles, fluidCells, kernel, eos, g, floor, walls)  before every evaluation
+//   fluidCellsAtStart(), fluidCellsBeforeRates()  does initialise / beforeRates query the fluid
+//                                                 around the walls?
+// A model's initialise and beforeRates sum only the fluid around each wall particle: fluidCells
+// lists the fluid, and maybe the walls too, which the sums skip (isFluid). Where the model says it
+// queries, the solver lists the fluid alone (CellList::buildFirst of [0, fluidCount)), so a wall
+// particle skips the walls' candidates and those above the water find an empty search; the fluid
+// comes in the full list's cell-and-id order, so the sums are bit for bit the same. Elsewhere it
+// hands the full list, and nothing is built for the walls.
 #include "core/ModelEntries.hpp"
 #include "sph/ModelContext.hpp"
 #include "sph/PairTerms.hpp"
@@ -20,6 +28,8 @@ namespace marea {
 
 struct WallModel {
     static std::vector<std::string> keys() { return {}; }
+    bool fluidCellsAtStart() const { return false; }
+    bool fluidCellsBeforeRates() const { return false; }
     template <class... Anything>
     void initialise(Anything&&...) const
     {

@@ -337,3 +337,111 @@ TEST(CellList, WindowGivesTheSerialOrder3D)
 {
     windowGivesTheSerialOrder<3>();
 }
+
+// A list of the first particles alone (buildFirst: the fluid, for the walls' queries) meets them
+// in the order, and at the distances, that the list of all of them does, bit for bit: the same
+// sums. With ids out of index order, periodic axes (shifts) and a window given as another
+// list's, with the cells given.
+template <int Dim>
+void firstParticlesInTheFullListsOrder(std::array<bool, Dim> periodic, bool windowed)
+{
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<double> coordinate(0.0, 1.0);
+    const std::size_t n = Dim == 2 ? 3000 : 6000, first = n * 3 / 5;
+    std::vector<Vector<Dim>> x(n);
+    for (auto& p : x)
+        for (int d = 0; d < Dim; ++d) p[d] = coordinate(rng);
+    // The last ones (walls) in a band along the lower end of the last axis, the others anywhere.
+    for (std::size_t i = first; i < n; ++i) x[i][Dim - 1] *= 0.2;
+    std::vector<std::int64_t> id(n);
+    for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::int64_t>(i);
+    std::shuffle(id.begin(), id.end(), rng);
+    const double radius = 0.09;
+    CellList<Dim> all(Vector<Dim>::Zero(), Vector<Dim>::Ones(), radius, periodic, 2);
+    CellList<Dim> some(Vector<Dim>::Zero(), Vector<Dim>::Ones(), radius, periodic, 2);
+    std::vector<std::array<std::int64_t, Dim>> cellOf(n);
+    if (windowed) {
+        // A process's window: the cells of the particles with x < 0.5 (no periodic axis here).
+        for (std::size_t i = 0; i < n; ++i) cellOf[i] = *all.cellOf(x[i]);
+        std::array<std::int64_t, Dim> lo, hi;
+        lo.fill(std::numeric_limits<std::int64_t>::max());
+        hi.fill(0);
+        for (std::size_t i = 0; i < n; ++i)
+            if (x[i][0] < 0.5)
+                for (std::size_t d = 0; d < static_cast<std::size_t>(Dim); ++d) {
+                    lo[d] = std::min(lo[d], cellOf[i][d]);
+                    hi[d] = std::max(hi[d], cellOf[i][d]);
+                }
+        for (std::size_t i = 0; i < n; ++i) x[i][0] *= 0.5; // all of them inside the window
+        for (std::size_t i = 0; i < n; ++i) cellOf[i] = *all.cellOf(x[i]);
+        all.setWindow(lo, hi);
+        some.setWindowAs(all);
+        ASSERT_EQ(some.cellCount(), all.cellCount());
+        ASSERT_LT(all.cellCount(),
+                  CellList<Dim>(Vector<Dim>::Zero(), Vector<Dim>::Ones(), radius, periodic, 2).cellCount());
+    }
+    const auto* given = windowed ? &cellOf : nullptr;
+    ASSERT_FALSE(all.build(x, &id, given));
+    ASSERT_FALSE(some.buildFirst(first, x, &id, given));
+    EXPECT_EQ(some.sortedIndices().size(), first);
+    struct Met {
+        std::size_t j;
+        Vector<Dim> rij;
+        double r;
+        bool operator==(const Met&) const = default;
+    };
+    std::size_t met = 0;
+    for (std::size_t i = 0; i < n; i += 3) {
+        std::vector<Met> expected, found;
+        all.forEachNeighbour(x[i], [&](std::size_t j, const Vector<Dim>& rij, double r) {
+            if (j < first) expected.push_back({j, rij, r});
+        });
+        some.forEachNeighbour(x[i], [&](std::size_t j, const Vector<Dim>& rij, double r) {
+            found.push_back({j, rij, r});
+        });
+        ASSERT_TRUE(found == expected) << "particle " << i;
+        met += found.size();
+    }
+    EXPECT_GT(met, n); // the queries did meet particles
+}
+
+TEST(CellList, FirstParticlesAloneInTheFullListsOrder2D)
+{
+    firstParticlesInTheFullListsOrder<2>({}, false);
+    firstParticlesInTheFullListsOrder<2>({true, false}, false);
+    firstParticlesInTheFullListsOrder<2>({}, true);
+}
+TEST(CellList, FirstParticlesAloneInTheFullListsOrder3D)
+{
+    firstParticlesInTheFullListsOrder<3>({}, false);
+    firstParticlesInTheFullListsOrder<3>({true, true, false}, false);
+    firstParticlesInTheFullListsOrder<3>({}, true);
+}
+
+TEST(CellList, FirstParticlesAloneOnTwoThreadsAsOnOne)
+{
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> coordinate(0.0, 1.0);
+    std::vector<Vector<2>> x(20000);
+    for (auto& p : x) p = Vector<2>(coordinate(rng), coordinate(rng));
+    std::vector<std::vector<std::uint32_t>> orders;
+    for (const int threads : {1, 2})
+        withThreads(threads, [&] {
+            CellList<2> cells(Vector<2>::Zero(), Vector<2>::Ones(), 0.02, {}, 2);
+            ASSERT_FALSE(cells.buildFirst(12000, x));
+            ASSERT_FALSE(cells.buildFirst(12000, x)); // the second build splits the cells by the first's counts
+            orders.push_back(cells.sortedIndices());
+        });
+    ASSERT_EQ(orders.size(), 2u);
+    EXPECT_EQ(orders[0], orders[1]);
+    EXPECT_EQ(orders[0].size(), 12000u);
+    EXPECT_TRUE(std::all_of(orders[0].begin(), orders[0].end(), [](std::uint32_t i) { return i < 12000; }));
+}
+
+TEST(CellList, WindowOfAnotherGridRefused)
+{
+    CellList<2> a(Vector<2>::Zero(), Vector<2>::Ones(), 0.1), b(Vector<2>::Zero(), Vector<2>::Ones(), 0.2);
+    EXPECT_THROW(b.setWindowAs(a), std::invalid_argument);
+    std::vector<Vector<2>> x(3, Vector<2>(0.5, 0.5));
+    EXPECT_THROW(a.buildFirst(4, x), std::invalid_argument);
+}
