@@ -78,20 +78,6 @@ public:
         cellStart_.assign(static_cast<std::size_t>(cellCount_) + 1, 0);
     }
 
-    // Lists the window of other, a list of the same grid, from now on: a second list of some of
-    // the particles (CellList::buildFirst) then puts them in the cells the first one does.
-    void setWindowAs(const CellList& other)
-    {
-        std::array<std::int64_t, Dim> first, last;
-        for (int d = 0; d < Dim; ++d) {
-            if (other.cells_[d] != cells_[d] || other.unwrapped_ != unwrapped_)
-                throw std::invalid_argument("CellList::setWindowAs: a list of another grid");
-            first[static_cast<std::size_t>(d)] = other.offset_[d];
-            last[static_cast<std::size_t>(d)] = other.offset_[d] + other.window_[d] - 1;
-        }
-        setWindow(first, last);
-    }
-
     // From now on the periodic axes are not wrapped by the queries: the caller provides the
     // periodic images as particles (a domain decomposition's ghosts) and their cells (build with
     // cells). periodic() is then false; wrap() still brings points back into the domain.
@@ -131,20 +117,8 @@ public:
     std::optional<std::size_t> build(const std::vector<Vector<Dim>>& x, const std::vector<std::int64_t>* ids = nullptr,
                                      const std::vector<std::array<std::int64_t, Dim>>* givenCells = nullptr)
     {
-        return buildFirst(x.size(), x, ids, givenCells);
-    }
-
-    // As build(), listing only the particles [0, count) of x: the fluid of a particle set, which
-    // comes first, for the walls' queries that sum the fluid alone. Each cell holds the same
-    // particles as a build() of all of x, less those from count on, in the same order (by id, or
-    // index), so such a query meets the fluid in the same order as through the full list.
-    std::optional<std::size_t> buildFirst(std::size_t count, const std::vector<Vector<Dim>>& x,
-                                          const std::vector<std::int64_t>* ids = nullptr,
-                                          const std::vector<std::array<std::int64_t, Dim>>* givenCells = nullptr)
-    {
-        if (count > x.size()) throw std::invalid_argument("CellList::buildFirst: more particles than positions");
         positions_ = &x;
-        const std::size_t n = count;
+        const std::size_t n = x.size();
         cellOf_.resize(n);
         sorted_.resize(n);
         // The cell of each particle in parallel (the first particle outside, if any, is the
@@ -189,6 +163,58 @@ public:
         }
         if (ids) sortCellsBy(*ids);
         return std::nullopt;
+    }
+
+    // Lists the particles [0, count) of the last build of all, a list of the same grid: each cell
+    // keeps those of its particles, in their order (by id, or index), and the window and the
+    // unwrapping are all's. The fluid of a particle set comes first, so this is the fluid alone,
+    // for the walls' queries that sum only the fluid: they meet it in the order they do through all,
+    // so their sums come out bit for bit the same, and search no walls. No sort: one pass over the
+    // cells and all's particles, and the list keeps all's positions (which must outlive both).
+    void selectFirst(const CellList& all, std::size_t count)
+    {
+        for (int d = 0; d < Dim; ++d)
+            if (all.cells_[d] != cells_[d] || all.lower_[d] != lower_[d] || all.invCell_[d] != invCell_[d] ||
+                all.periodic_[d] != periodic_[d] || all.reach_ != reach_)
+                throw std::invalid_argument("CellList::selectFirst: a list of another grid");
+        positions_ = all.positions_;
+        unwrapped_ = all.unwrapped_;
+        for (int d = 0; d < Dim; ++d) {
+            offset_[d] = all.offset_[d];
+            window_[d] = all.window_[d];
+        }
+        cellCount_ = all.cellCount_;
+        const std::size_t cells = static_cast<std::size_t>(cellCount_);
+        cellStart_.resize(cells + 1);
+        const std::uint32_t* const from = all.sorted_.data();
+        const std::uint32_t* const start = all.cellStart_.data();
+        const std::uint32_t limit = static_cast<std::uint32_t>(std::min(count, all.sorted_.size()));
+        // Each thread takes a block of cells: counts the particles it keeps there, then places them
+        // after those of the blocks before. The result is the same on any thread count.
+#pragma omp parallel
+        {
+            const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+            const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+            const std::size_t begin = cells * t / threads, end = cells * (t + 1) / threads;
+#pragma omp single
+            blockTotals_.assign(threads + 1, 0);
+            std::uint32_t kept = 0;
+            for (std::uint32_t k = start[begin]; k < start[end]; ++k) kept += from[k] < limit;
+            blockTotals_[t + 1] = kept;
+#pragma omp barrier
+#pragma omp single
+            {
+                for (std::size_t b = 1; b <= threads; ++b) blockTotals_[b] += blockTotals_[b - 1];
+                sorted_.resize(blockTotals_[threads]);
+            }
+            std::uint32_t next = blockTotals_[t];
+            for (std::size_t c = begin; c < end; ++c) {
+                cellStart_[c] = next;
+                for (std::uint32_t k = start[c]; k < start[c + 1]; ++k)
+                    if (from[k] < limit) sorted_[next++] = from[k];
+            }
+        }
+        cellStart_[cells] = static_cast<std::uint32_t>(sorted_.size());
     }
 
     // Calls f(begin, end, shift) for the cells adjacent to point (its own included): the particles

@@ -15,7 +15,6 @@
 #include <chrono>
 #include <cmath>
 #include <ostream>
-#include <stdexcept>
 
 namespace marea {
 
@@ -115,7 +114,6 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
     const bool fluidCellsAtStart = freshStart && formulation_.models.fluidCellsAtStart();
     if (fluidCellsAtStart || formulation_.models.fluidCellsBeforeRates()) {
         fluidCells_.emplace(cellListOf<Dim>(domain, formulation_.kernelRadius()));
-        if (cells_.hasPeriodicAxes() && !cells_.periodic()) fluidCells_->unwrap(); // as cells_ (decomposed)
     }
     if (freshStart) {
         // The wall model's start (the virtual walls' hydrostatic density).
@@ -191,13 +189,7 @@ void Simulation<Dim>::buildCells()
     else if (outside = setCellWindow(); !outside)
         outside = cells_.build(particles_.position, &particles_.id, &cellCoordinates_);
     if (!communicator_.any(outside.has_value())) {
-        // The fluid alone, in the same cells (and window) as above, so it cannot fall outside.
-        if (fluidCells_) {
-            if (decomposed()) fluidCells_->setWindowAs(cells_);
-            if (fluidCells_->buildFirst(particles_.fluidCount, particles_.position, &particles_.id,
-                                        decomposed() ? &cellCoordinates_ : nullptr))
-                throw std::logic_error("the fluid's cell list lost a particle the full one holds");
-        }
+        if (fluidCells_) fluidCells_->selectFirst(cells_, particles_.fluidCount); // the fluid of each cell
         return;
     }
     checkParticles(); // names the fluid particle that left

@@ -338,10 +338,10 @@ TEST(CellList, WindowGivesTheSerialOrder3D)
     windowGivesTheSerialOrder<3>();
 }
 
-// A list of the first particles alone (buildFirst: the fluid, for the walls' queries) meets them
-// in the order, and at the distances, that the list of all of them does, bit for bit: the same
-// sums. With ids out of index order, periodic axes (shifts) and a window given as another
-// list's, with the cells given.
+// The first particles alone, selected from a list of all of them (selectFirst: the fluid, for the
+// walls' queries), are met in the order, and at the distances, that the list of all of them gives,
+// bit for bit: the same sums. With ids out of index order, periodic axes (shifts), and a window
+// with the cells given (a process of a decomposition).
 template <int Dim>
 void firstParticlesInTheFullListsOrder(std::array<bool, Dim> periodic, bool windowed)
 {
@@ -359,31 +359,28 @@ void firstParticlesInTheFullListsOrder(std::array<bool, Dim> periodic, bool wind
     const double radius = 0.09;
     CellList<Dim> all(Vector<Dim>::Zero(), Vector<Dim>::Ones(), radius, periodic, 2);
     CellList<Dim> some(Vector<Dim>::Zero(), Vector<Dim>::Ones(), radius, periodic, 2);
+    const std::int64_t grid = all.cellCount();
     std::vector<std::array<std::int64_t, Dim>> cellOf(n);
     if (windowed) {
-        // A process's window: the cells of the particles with x < 0.5 (no periodic axis here).
-        for (std::size_t i = 0; i < n; ++i) cellOf[i] = *all.cellOf(x[i]);
+        // The particles squeezed into x < 0.5, and the window of their cells.
+        for (auto& p : x) p[0] *= 0.5;
         std::array<std::int64_t, Dim> lo, hi;
         lo.fill(std::numeric_limits<std::int64_t>::max());
         hi.fill(0);
-        for (std::size_t i = 0; i < n; ++i)
-            if (x[i][0] < 0.5)
-                for (std::size_t d = 0; d < static_cast<std::size_t>(Dim); ++d) {
-                    lo[d] = std::min(lo[d], cellOf[i][d]);
-                    hi[d] = std::max(hi[d], cellOf[i][d]);
-                }
-        for (std::size_t i = 0; i < n; ++i) x[i][0] *= 0.5; // all of them inside the window
-        for (std::size_t i = 0; i < n; ++i) cellOf[i] = *all.cellOf(x[i]);
+        for (std::size_t i = 0; i < n; ++i) {
+            cellOf[i] = *all.cellOf(x[i]);
+            for (std::size_t d = 0; d < static_cast<std::size_t>(Dim); ++d) {
+                lo[d] = std::min(lo[d], cellOf[i][d]);
+                hi[d] = std::max(hi[d], cellOf[i][d]);
+            }
+        }
         all.setWindow(lo, hi);
-        some.setWindowAs(all);
-        ASSERT_EQ(some.cellCount(), all.cellCount());
-        ASSERT_LT(all.cellCount(),
-                  CellList<Dim>(Vector<Dim>::Zero(), Vector<Dim>::Ones(), radius, periodic, 2).cellCount());
+        ASSERT_LT(all.cellCount(), grid);
     }
-    const auto* given = windowed ? &cellOf : nullptr;
-    ASSERT_FALSE(all.build(x, &id, given));
-    ASSERT_FALSE(some.buildFirst(first, x, &id, given));
-    EXPECT_EQ(some.sortedIndices().size(), first);
+    ASSERT_FALSE(all.build(x, &id, windowed ? &cellOf : nullptr));
+    some.selectFirst(all, first);
+    EXPECT_EQ(some.cellCount(), all.cellCount());
+    ASSERT_EQ(some.sortedIndices().size(), first);
     struct Met {
         std::size_t j;
         Vector<Dim> rij;
@@ -418,30 +415,32 @@ TEST(CellList, FirstParticlesAloneInTheFullListsOrder3D)
     firstParticlesInTheFullListsOrder<3>({}, true);
 }
 
-TEST(CellList, FirstParticlesAloneOnTwoThreadsAsOnOne)
+// The selection is the same on 1, 2 and 3 threads, on grids of more and fewer cells than threads.
+TEST(CellList, FirstParticlesAloneOnAnyThreadCount)
 {
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> coordinate(0.0, 1.0);
     std::vector<Vector<2>> x(20000);
     for (auto& p : x) p = Vector<2>(coordinate(rng), coordinate(rng));
-    std::vector<std::vector<std::uint32_t>> orders;
-    for (const int threads : {1, 2})
-        withThreads(threads, [&] {
-            CellList<2> cells(Vector<2>::Zero(), Vector<2>::Ones(), 0.02, {}, 2);
-            ASSERT_FALSE(cells.buildFirst(12000, x));
-            ASSERT_FALSE(cells.buildFirst(12000, x)); // the second build splits the cells by the first's counts
-            orders.push_back(cells.sortedIndices());
-        });
-    ASSERT_EQ(orders.size(), 2u);
-    EXPECT_EQ(orders[0], orders[1]);
-    EXPECT_EQ(orders[0].size(), 12000u);
-    EXPECT_TRUE(std::all_of(orders[0].begin(), orders[0].end(), [](std::uint32_t i) { return i < 12000; }));
+    for (const double radius : {0.02, 2.5}) {
+        std::vector<std::vector<std::uint32_t>> orders;
+        for (const int threads : {1, 2, 3})
+            withThreads(threads, [&] {
+                CellList<2> all(Vector<2>::Zero(), Vector<2>::Ones(), radius, {}, 2), some = all;
+                ASSERT_FALSE(all.build(x));
+                some.selectFirst(all, 12000);
+                orders.push_back(some.sortedIndices());
+            });
+        ASSERT_EQ(orders.size(), 3u);
+        EXPECT_EQ(orders[0], orders[1]);
+        EXPECT_EQ(orders[0], orders[2]);
+        EXPECT_EQ(orders[0].size(), 12000u);
+        EXPECT_TRUE(std::all_of(orders[0].begin(), orders[0].end(), [](std::uint32_t i) { return i < 12000; }));
+    }
 }
 
-TEST(CellList, WindowOfAnotherGridRefused)
+TEST(CellList, FirstParticlesOfAnotherGridRefused)
 {
     CellList<2> a(Vector<2>::Zero(), Vector<2>::Ones(), 0.1), b(Vector<2>::Zero(), Vector<2>::Ones(), 0.2);
-    EXPECT_THROW(b.setWindowAs(a), std::invalid_argument);
-    std::vector<Vector<2>> x(3, Vector<2>(0.5, 0.5));
-    EXPECT_THROW(a.buildFirst(4, x), std::invalid_argument);
+    EXPECT_THROW(b.selectFirst(a, 0), std::invalid_argument);
 }
