@@ -11,12 +11,12 @@
 //   beforeRates(particles, fluidCells, kernel, eos, g, floor, walls)  before every evaluation
 //   fluidCellsAtStart(), fluidCellsBeforeRates()  does initialise / beforeRates query the fluid
 //                                                 around the walls?
-// A model's initialise and beforeRates sum only the fluid around each wall particle: fluidCells
-// lists the fluid, and maybe the walls too, which the sums skip (isFluid). Where the model says it
-// queries, the solver lists the fluid alone (CellList::buildFirst of [0, fluidCount)), so a wall
-// particle skips the walls' candidates and those above the water find an empty search; the fluid
-// comes in the full list's cell-and-id order, so the sums are bit for bit the same. Elsewhere it
-// hands the full list, and nothing is built for the walls.
+// initialise and beforeRates sum only the fluid around each wall particle: fluidCells lists the
+// fluid, maybe with the walls, which the sums skip (isFluid). Where the model says it queries, the
+// solver hands it a list of the fluid alone, [0, fluidCount) selected from the full list
+// (CellList::selectFirst), so a wall particle searches no walls, and one far from the water finds
+// its cells empty; the fluid comes in the full list's cell-and-id order, so the sums are bit for
+// bit the same. Elsewhere it hands the full list, and builds nothing for the walls.
 #include "core/ModelEntries.hpp"
 #include "sph/ModelContext.hpp"
 #include "sph/PairTerms.hpp"
