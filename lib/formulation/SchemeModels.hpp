@@ -41,11 +41,11 @@ struct SchemeModels {
     {
         return std::visit([](const auto& m) { return m.fluidCellsAtStart(); }, walls);
     }
-    bool fluidCellsBeforeRates() const
+    bool fluidCellsEveryEvaluation() const
     {
         return std::visit(
-            [](const auto& w, const auto& e) { return w.fluidCellsBeforeRates() || e.fluidCellsBeforeRates(); }, walls,
-            energy);
+            [](const auto& w, const auto& e) { return w.fluidCellsEveryEvaluation() || e.fluidCellsEveryEvaluation(); },
+            walls, energy);
     }
 };
 

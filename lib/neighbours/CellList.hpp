@@ -198,20 +198,22 @@ public:
             const std::size_t begin = cells * t / threads, end = cells * (t + 1) / threads;
 #pragma omp single
             blockTotals_.assign(threads + 1, 0);
-            std::uint32_t kept = 0;
-            for (std::uint32_t k = start[begin]; k < start[end]; ++k) kept += from[k] < limit;
-            blockTotals_[t + 1] = kept;
+            std::uint32_t mine = 0;
+            for (std::uint32_t k = start[begin], stop = start[end]; k < stop; ++k) mine += from[k] < limit;
+            blockTotals_[t + 1] = mine;
 #pragma omp barrier
 #pragma omp single
             {
                 for (std::size_t b = 1; b <= threads; ++b) blockTotals_[b] += blockTotals_[b - 1];
                 sorted_.resize(blockTotals_[threads]);
             }
-            std::uint32_t next = blockTotals_[t];
+            std::uint32_t* const out = sorted_.data();
+            std::uint32_t* const cellStart = cellStart_.data();
+            std::uint32_t next = blockTotals_[t], k = start[begin];
             for (std::size_t c = begin; c < end; ++c) {
-                cellStart_[c] = next;
-                for (std::uint32_t k = start[c]; k < start[c + 1]; ++k)
-                    if (from[k] < limit) sorted_[next++] = from[k];
+                cellStart[c] = next;
+                for (const std::uint32_t stop = start[c + 1]; k < stop; ++k)
+                    if (const std::uint32_t j = from[k]; j < limit) out[next++] = j;
             }
         }
         cellStart_[cells] = static_cast<std::uint32_t>(sorted_.size());

@@ -29,10 +29,12 @@
 
 namespace marea {
 
+// fluidCells: what the virtual walls' continuity sums the fluid from (sph/walls/WallModel.hpp): the
+// solver's list of the fluid alone, or cells.
 template <int Dim, class Kernel, class Viscosity>
-void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel,
-                  const Viscosity& viscosity, const PairTerms<Dim>& terms, const WallFields<Dim>& walls,
-                  RateFields<Dim>& out)
+void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const CellList<Dim>& fluidCells,
+                  const Kernel& kernel, const Viscosity& viscosity, const PairTerms<Dim>& terms,
+                  const WallFields<Dim>& walls, RateFields<Dim>& out)
 {
     const bool conduction = terms.conduction && !p.temperature.empty();
     out.neighbours.fill(p, cells, terms, walls, conduction);
@@ -43,7 +45,15 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const K
     out.maxAcceleration = parallelMaxOverBlocks(
         p.fluid(), 128, [&](std::size_t begin, std::size_t end) { return ratesOfBlock(isa, loop, begin, end); });
 
-    detail::wallContinuityRates(p, cells, kernel, terms.wallsInSums && terms.wallContinuity, out);
+    detail::wallContinuityRates(p, fluidCells, kernel, terms.wallsInSums && terms.wallContinuity, out);
+}
+
+template <int Dim, class Kernel, class Viscosity>
+void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel,
+                  const Viscosity& viscosity, const PairTerms<Dim>& terms, const WallFields<Dim>& walls,
+                  RateFields<Dim>& out)
+{
+    computeRates(p, cells, cells, kernel, viscosity, terms, walls, out);
 }
 
 } // namespace marea

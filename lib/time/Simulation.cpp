@@ -112,7 +112,7 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
     if (decomposed()) addGhosts();
     updatePressure();
     const bool fluidCellsAtStart = freshStart && formulation_.models.fluidCellsAtStart();
-    if (fluidCellsAtStart || formulation_.models.fluidCellsBeforeRates()) {
+    if (fluidCellsAtStart || formulation_.models.fluidCellsEveryEvaluation()) {
         fluidCells_.emplace(cellListOf<Dim>(domain, formulation_.kernelRadius()));
     }
     if (freshStart) {
@@ -126,7 +126,7 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
         if (decomposed()) halo_.forward(communicator_, particles_.density);
         updatePressure();
     }
-    if (!formulation_.models.fluidCellsBeforeRates()) fluidCells_.reset(); // the start's only
+    if (!formulation_.models.fluidCellsEveryEvaluation()) fluidCells_.reset(); // the start's only
 }
 
 template <int Dim>
@@ -322,7 +322,7 @@ void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
         f.models.viscosity, f.kernel);
     std::visit(
         [&](const auto& kernel, const auto& viscosity) {
-            computeRates(particles_, cells_, kernel, viscosity, f.terms, walls_, rates);
+            computeRates(particles_, cells_, fluidCells(), kernel, viscosity, f.terms, walls_, rates);
         },
         f.kernel, f.models.viscosity);
 }

@@ -26,7 +26,7 @@ struct NoEnergy {
     static std::vector<std::string> keys() { return {}; }
     static NoEnergy read(const ModelEntries&, const ModelContext&) { return {}; }
     std::string describe() const { return "none"; }
-    bool fluidCellsBeforeRates() const { return false; }
+    bool fluidCellsEveryEvaluation() const { return false; }
     double maxTimeStep() const { return std::numeric_limits<double>::infinity(); }
     double diffusivity() const { return 0.0; }
     template <int Dim>
@@ -78,7 +78,7 @@ struct HeatConduction {
     }
     // The mirrored wall temperature sums the fluid around each wall particle (fluidCells lists
     // the fluid; sph/walls/WallModel.hpp).
-    bool fluidCellsBeforeRates() const { return mirroredWalls; }
+    bool fluidCellsEveryEvaluation() const { return mirroredWalls; }
     template <int Dim, class Kernel>
     void beforeRates(const ParticleSet<Dim>& p, const CellList<Dim>& fluidCells, const Kernel& kernel,
                      WallFields<Dim>& walls) const

@@ -56,7 +56,7 @@ struct GeneralisedWalls : WallModel {
         t.repulsiveWalls = false;
     }
 
-    bool fluidCellsBeforeRates() const { return true; }
+    bool fluidCellsEveryEvaluation() const { return true; }
     template <int Dim, class Kernel, class Eos>
     void beforeRates(ParticleSet<Dim>& p, const CellList<Dim>& fluidCells, const Kernel& kernel, const Eos& eos,
                      const Vector<Dim>& gravity, double pressureFloor, WallFields<Dim>& walls) const

@@ -45,6 +45,7 @@ struct VirtualWalls : WallModel {
         t.repulsiveWalls = false;
     }
     bool fluidCellsAtStart() const { return true; }
+    bool fluidCellsEveryEvaluation() const { return true; } // the continuity (sph/walls/WallContinuity.hpp)
     template <int Dim, class Kernel, class Eos>
     void initialise(ParticleSet<Dim>& p, const CellList<Dim>& fluidCells, const Kernel& kernel, const Eos& eos,
                     const Vector<Dim>& gravity) const
@@ -84,6 +85,7 @@ struct VirtualRepulsiveWalls : WallModel {
         t.repulsive = force;
     }
     bool fluidCellsAtStart() const { return true; }
+    bool fluidCellsEveryEvaluation() const { return true; } // the continuity (sph/walls/WallContinuity.hpp)
     template <int Dim, class Kernel, class Eos>
     void initialise(ParticleSet<Dim>& p, const CellList<Dim>& fluidCells, const Kernel& kernel, const Eos& eos,
                     const Vector<Dim>& gravity) const

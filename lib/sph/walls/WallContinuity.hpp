@@ -1,7 +1,8 @@
 #pragma once
 // The density rate of virtual wall particles: their density follows the continuity equation from
 // the fluid around them (Crespo et al. 2007), so a wall pushes back as the fluid presses on it.
-// Walls do not move; their other rates are zero.
+// Walls do not move; their other rates are zero. fluidCells lists the fluid, maybe with the walls,
+// which the sum skips (sph/walls/WallModel.hpp).
 #include "core/ParallelFor.hpp"
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"
@@ -10,7 +11,7 @@
 namespace marea::detail {
 
 template <int Dim, class Kernel>
-void wallContinuityRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const Kernel& kernel,
+void wallContinuityRates(const ParticleSet<Dim>& p, const CellList<Dim>& fluidCells, const Kernel& kernel,
                          bool wallContinuity, RateFields<Dim>& out)
 {
     parallelForDynamic(
@@ -27,7 +28,7 @@ void wallContinuityRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, 
             const Vector<Dim> xi = p.position[i];
             const Vector<Dim> vi = v[i];
             double divergence = 0.0;
-            cells.forEachNeighbour(xi, [&](std::size_t j, const Vector<Dim>& rij, double r) {
+            fluidCells.forEachNeighbour(xi, [&](std::size_t j, const Vector<Dim>& rij, double r) {
                 if (!ranges.isFluid(j) || r == 0.0) return;
                 divergence += mass[j] / rho[j] * (vi - v[j]).dot((kernel.derivative(r) / r) * rij);
             });

@@ -9,14 +9,16 @@
 //                                                 repulsive force?
 //   initialise(particles, fluidCells, kernel, eos, g)  at a fresh start (before the first step)
 //   beforeRates(particles, fluidCells, kernel, eos, g, floor, walls)  before every evaluation
-//   fluidCellsAtStart(), fluidCellsBeforeRates()  does initialise / beforeRates query the fluid
-//                                                 around the walls?
-// initialise and beforeRates sum only the fluid around each wall particle: fluidCells lists the
-// fluid, maybe with the walls, which the sums skip (isFluid). Where the model says it queries, the
-// solver hands it a list of the fluid alone, [0, fluidCount) selected from the full list
-// (CellList::selectFirst), so a wall particle searches no walls, and one far from the water finds
-// its cells empty; the fluid comes in the full list's cell-and-id order, so the sums are bit for
-// bit the same. Elsewhere it hands the full list, and builds nothing for the walls.
+//   fluidCellsAtStart(), fluidCellsEveryEvaluation()  does the model sum the fluid around the
+//                                                 walls at a fresh start (initialise), or in every
+//                                                 evaluation (beforeRates, the walls' continuity)?
+// initialise, beforeRates and the walls' continuity (sph/walls/WallContinuity.hpp) sum only the
+// fluid around each wall particle: fluidCells lists the fluid, maybe with the walls, which the
+// sums skip (isFluid). Where the model says it sums, the solver hands it a list of the fluid alone,
+// [0, fluidCount) selected from the full list (CellList::selectFirst), so a wall particle searches
+// no walls, and one far from the water finds its cells empty; the fluid comes in the full list's
+// cell-and-id order, so the sums are bit for bit the same. Elsewhere it hands the full list, and
+// builds nothing for the walls.
 #include "core/ModelEntries.hpp"
 #include "sph/ModelContext.hpp"
 #include "sph/PairTerms.hpp"
@@ -29,7 +31,7 @@ namespace marea {
 struct WallModel {
     static std::vector<std::string> keys() { return {}; }
     bool fluidCellsAtStart() const { return false; }
-    bool fluidCellsBeforeRates() const { return false; }
+    bool fluidCellsEveryEvaluation() const { return false; }
     template <class... Anything>
     void initialise(Anything&&...) const
     {
