@@ -169,8 +169,9 @@ public:
     // keeps those of its particles, in their order (by id, or index), and the window and the
     // unwrapping are all's. The fluid of a particle set comes first, so this is the fluid alone,
     // for the walls' queries that sum only the fluid: they meet it in the order they do through all,
-    // so their sums come out bit for bit the same, and search no walls. No sort: one pass over the
-    // cells and all's particles, and the list keeps all's positions (which must outlive both).
+    // so their sums come out bit for bit the same, and search no walls. No sort and no cell's
+    // position: one pass over all's particles; the list keeps all's positions (which must outlive
+    // both).
     void selectFirst(const CellList& all, std::size_t count)
     {
         for (int d = 0; d < Dim; ++d)
@@ -186,37 +187,28 @@ public:
         cellCount_ = all.cellCount_;
         const std::size_t cells = static_cast<std::size_t>(cellCount_);
         cellStart_.resize(cells + 1);
-        const std::uint32_t* const from = all.sorted_.data();
-        const std::uint32_t* const start = all.cellStart_.data();
-        const std::uint32_t limit = static_cast<std::uint32_t>(std::min(count, all.sorted_.size()));
-        // Each thread takes a block of cells: counts the particles it keeps there, then places them
-        // after those of the blocks before. The result is the same on any thread count.
-#pragma omp parallel
-        {
-            const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
-            const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-            const std::size_t begin = cells * t / threads, end = cells * (t + 1) / threads;
-#pragma omp single
-            blockTotals_.assign(threads + 1, 0);
-            std::uint32_t mine = 0;
-            for (std::uint32_t k = start[begin], stop = start[end]; k < stop; ++k) mine += from[k] < limit;
-            blockTotals_[t + 1] = mine;
-#pragma omp barrier
-#pragma omp single
-            {
-                for (std::size_t b = 1; b <= threads; ++b) blockTotals_[b] += blockTotals_[b - 1];
-                sorted_.resize(blockTotals_[threads]);
+        const std::uint32_t* const order = all.sorted_.data();
+        const std::uint32_t* const cellOf = all.cellOf_.data(); // the build's cell of each particle
+        const std::size_t n = all.sorted_.size();
+        const std::uint32_t limit = static_cast<std::uint32_t>(std::min(count, n));
+        sorted_.resize(limit); // each of [0, limit) sits in all once
+        // In all's order: each kept particle goes next, and the cells up to its own that have no
+        // start yet take the number kept before it (those between hold none). One serial pass over
+        // the particles, the starts of the cells filled in runs.
+        std::uint32_t* const start = cellStart_.data();
+        std::uint32_t* const kept = sorted_.data();
+        std::uint32_t next = 0;
+        std::size_t started = 0; // the cells [0, started) have their start
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::uint32_t j = order[k];
+            if (j >= limit) continue;
+            if (const std::size_t c = cellOf[j]; c >= started) {
+                std::fill(start + started, start + c + 1, next);
+                started = c + 1;
             }
-            std::uint32_t* const out = sorted_.data();
-            std::uint32_t* const cellStart = cellStart_.data();
-            std::uint32_t next = blockTotals_[t], k = start[begin];
-            for (std::size_t c = begin; c < end; ++c) {
-                cellStart[c] = next;
-                for (const std::uint32_t stop = start[c + 1]; k < stop; ++k)
-                    if (const std::uint32_t j = from[k]; j < limit) out[next++] = j;
-            }
+            kept[next++] = j;
         }
-        cellStart_[cells] = static_cast<std::uint32_t>(sorted_.size());
+        std::fill(start + started, start + cells + 1, next);
     }
 
     // Calls f(begin, end, shift) for the cells adjacent to point (its own included): the particles
