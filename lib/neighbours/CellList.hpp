@@ -165,6 +165,52 @@ public:
         return std::nullopt;
     }
 
+    // Lists the particles [0, count) of the last build of all, a list of the same grid: each cell
+    // keeps those of its particles, in their order (by id, or index), and the window and the
+    // unwrapping are all's. The fluid of a particle set comes first, so this is the fluid alone,
+    // for the walls' queries that sum only the fluid: they meet it in the order they do through all,
+    // so their sums come out bit for bit the same, and search no walls. No sort and no cell's
+    // position: one pass over all's particles; the list keeps all's positions (which must outlive
+    // both).
+    void selectFirst(const CellList& all, std::size_t count)
+    {
+        for (int d = 0; d < Dim; ++d)
+            if (all.cells_[d] != cells_[d] || all.lower_[d] != lower_[d] || all.invCell_[d] != invCell_[d] ||
+                all.periodic_[d] != periodic_[d] || all.reach_ != reach_)
+                throw std::invalid_argument("CellList::selectFirst: a list of another grid");
+        positions_ = all.positions_;
+        unwrapped_ = all.unwrapped_;
+        for (int d = 0; d < Dim; ++d) {
+            offset_[d] = all.offset_[d];
+            window_[d] = all.window_[d];
+        }
+        cellCount_ = all.cellCount_;
+        const std::size_t cells = static_cast<std::size_t>(cellCount_);
+        cellStart_.resize(cells + 1);
+        const std::uint32_t* const order = all.sorted_.data();
+        const std::uint32_t* const cellOf = all.cellOf_.data(); // the build's cell of each particle
+        const std::size_t n = all.sorted_.size();
+        const std::uint32_t limit = static_cast<std::uint32_t>(std::min(count, n));
+        sorted_.resize(limit); // each of [0, limit) sits in all once
+        // In all's order: each kept particle goes next, and the cells up to its own that have no
+        // start yet take the number kept before it (those between hold none). One serial pass over
+        // the particles, the starts of the cells filled in runs.
+        std::uint32_t* const start = cellStart_.data();
+        std::uint32_t* const kept = sorted_.data();
+        std::uint32_t next = 0;
+        std::size_t started = 0; // the cells [0, started) have their start
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::uint32_t j = order[k];
+            if (j >= limit) continue;
+            if (const std::size_t c = cellOf[j]; c >= started) {
+                std::fill(start + started, start + c + 1, next);
+                started = c + 1;
+            }
+            kept[next++] = j;
+        }
+        std::fill(start + started, start + cells + 1, next);
+    }
+
     // Calls f(begin, end, shift) for the cells adjacent to point (its own included): the particles
     // sortedIndices()[begin, end) sit in them, and x_j + shift is the image of j next to the point
     // (zero without periodicity). Each row of cells along x is one range; along a periodic axis

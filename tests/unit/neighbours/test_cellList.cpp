@@ -337,3 +337,110 @@ TEST(CellList, WindowGivesTheSerialOrder3D)
 {
     windowGivesTheSerialOrder<3>();
 }
+
+// The first particles alone, selected from a list of all of them (selectFirst: the fluid, for the
+// walls' queries), are met in the order, and at the distances, that the list of all of them gives,
+// bit for bit: the same sums. With ids out of index order, periodic axes (shifts), and a window
+// with the cells given (a process of a decomposition).
+template <int Dim>
+void firstParticlesInTheFullListsOrder(std::array<bool, Dim> periodic, bool windowed)
+{
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<double> coordinate(0.0, 1.0);
+    const std::size_t n = Dim == 2 ? 3000 : 6000, first = n * 3 / 5;
+    std::vector<Vector<Dim>> x(n);
+    for (auto& p : x)
+        for (int d = 0; d < Dim; ++d) p[d] = coordinate(rng);
+    // The last ones (walls) in a band along the lower end of the last axis, the others anywhere.
+    for (std::size_t i = first; i < n; ++i) x[i][Dim - 1] *= 0.2;
+    std::vector<std::int64_t> id(n);
+    for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::int64_t>(i);
+    std::shuffle(id.begin(), id.end(), rng);
+    const double radius = 0.09;
+    CellList<Dim> all(Vector<Dim>::Zero(), Vector<Dim>::Ones(), radius, periodic, 2);
+    CellList<Dim> some(Vector<Dim>::Zero(), Vector<Dim>::Ones(), radius, periodic, 2);
+    const std::int64_t grid = all.cellCount();
+    std::vector<std::array<std::int64_t, Dim>> cellOf(n);
+    if (windowed) {
+        // The particles squeezed into x < 0.5, and the window of their cells.
+        for (auto& p : x) p[0] *= 0.5;
+        std::array<std::int64_t, Dim> lo, hi;
+        lo.fill(std::numeric_limits<std::int64_t>::max());
+        hi.fill(0);
+        for (std::size_t i = 0; i < n; ++i) {
+            cellOf[i] = *all.cellOf(x[i]);
+            for (std::size_t d = 0; d < static_cast<std::size_t>(Dim); ++d) {
+                lo[d] = std::min(lo[d], cellOf[i][d]);
+                hi[d] = std::max(hi[d], cellOf[i][d]);
+            }
+        }
+        all.setWindow(lo, hi);
+        ASSERT_LT(all.cellCount(), grid);
+    }
+    ASSERT_FALSE(all.build(x, &id, windowed ? &cellOf : nullptr));
+    some.selectFirst(all, first);
+    EXPECT_EQ(some.cellCount(), all.cellCount());
+    ASSERT_EQ(some.sortedIndices().size(), first);
+    struct Met {
+        std::size_t j;
+        Vector<Dim> rij;
+        double r;
+        bool operator==(const Met&) const = default;
+    };
+    std::size_t met = 0;
+    for (std::size_t i = 0; i < n; i += 3) {
+        std::vector<Met> expected, found;
+        all.forEachNeighbour(x[i], [&](std::size_t j, const Vector<Dim>& rij, double r) {
+            if (j < first) expected.push_back({j, rij, r});
+        });
+        some.forEachNeighbour(x[i], [&](std::size_t j, const Vector<Dim>& rij, double r) {
+            found.push_back({j, rij, r});
+        });
+        ASSERT_TRUE(found == expected) << "particle " << i;
+        met += found.size();
+    }
+    EXPECT_GT(met, n); // the queries did meet particles
+}
+
+TEST(CellList, FirstParticlesAloneInTheFullListsOrder2D)
+{
+    firstParticlesInTheFullListsOrder<2>({}, false);
+    firstParticlesInTheFullListsOrder<2>({true, false}, false);
+    firstParticlesInTheFullListsOrder<2>({}, true);
+}
+TEST(CellList, FirstParticlesAloneInTheFullListsOrder3D)
+{
+    firstParticlesInTheFullListsOrder<3>({}, false);
+    firstParticlesInTheFullListsOrder<3>({true, true, false}, false);
+    firstParticlesInTheFullListsOrder<3>({}, true);
+}
+
+// The selection is the same on 1, 2 and 3 threads, on grids of more and fewer cells than threads.
+TEST(CellList, FirstParticlesAloneOnAnyThreadCount)
+{
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> coordinate(0.0, 1.0);
+    std::vector<Vector<2>> x(20000);
+    for (auto& p : x) p = Vector<2>(coordinate(rng), coordinate(rng));
+    for (const double radius : {0.02, 2.5}) {
+        std::vector<std::vector<std::uint32_t>> orders;
+        for (const int threads : {1, 2, 3})
+            withThreads(threads, [&] {
+                CellList<2> all(Vector<2>::Zero(), Vector<2>::Ones(), radius, {}, 2), some = all;
+                ASSERT_FALSE(all.build(x));
+                some.selectFirst(all, 12000);
+                orders.push_back(some.sortedIndices());
+            });
+        ASSERT_EQ(orders.size(), 3u);
+        EXPECT_EQ(orders[0], orders[1]);
+        EXPECT_EQ(orders[0], orders[2]);
+        EXPECT_EQ(orders[0].size(), 12000u);
+        EXPECT_TRUE(std::all_of(orders[0].begin(), orders[0].end(), [](std::uint32_t i) { return i < 12000; }));
+    }
+}
+
+TEST(CellList, FirstParticlesOfAnotherGridRefused)
+{
+    CellList<2> a(Vector<2>::Zero(), Vector<2>::Ones(), 0.1), b(Vector<2>::Zero(), Vector<2>::Ones(), 0.2);
+    EXPECT_THROW(b.selectFirst(a, 0), std::invalid_argument);
+}
