@@ -111,10 +111,15 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
     }
     if (decomposed()) addGhosts();
     updatePressure();
-    const bool fluidCellsAtStart = freshStart && formulation_.models.fluidCellsAtStart();
-    if (fluidCellsAtStart || formulation_.models.fluidCellsEveryEvaluation()) {
+    // The walls' passes search a list of the fluid alone in 3D, where they are surfaces around a
+    // volume of water: most of their candidates are walls, and most walls have no fluid near. In
+    // 2D they are lines, few next to an area of fluid, and the second list saves less than it
+    // costs, with its cell starts 4 B for each of a grid of more cells than particles
+    // (docs/performance.md, "The walls' cell list of the fluid alone").
+    const bool fluidCellsPay = Dim == 3;
+    if (fluidCellsPay &&
+        ((freshStart && formulation_.models.fluidCellsAtStart()) || formulation_.models.fluidCellsEveryEvaluation()))
         fluidCells_.emplace(cellListOf<Dim>(domain, formulation_.kernelRadius()));
-    }
     if (freshStart) {
         // The wall model's start (the virtual walls' hydrostatic density).
         buildCells();
