@@ -157,8 +157,8 @@ private:
     GatheredHistory gatherHistory();
     void resumeDecomposedIntegrator(const StateFileData& state, Verlet<Dim>& verlet);
     void buildCells();
-    // The list the wall and energy models query the fluid from: of the fluid alone where one of
-    // them asked for it (sph/walls/WallModel.hpp), else the full one.
+    // The list the walls' passes sum the fluid from: of the fluid alone where one of the models
+    // asked for it, in 3D (sph/walls/WallModel.hpp), else the full one.
     const CellList<Dim>& fluidCells() const { return fluidCells_ ? *fluidCells_ : cells_; }
     double maxFluidSpeed() const;
     // Puts the walls of constant/motionProperties where they are at time t (from wallTime_).
@@ -171,8 +171,9 @@ private:
     IntegratorChoice integratorChoice_;
     Communicator communicator_; // the global reductions of the time step
     CellList<Dim> cells_;
-    // The fluid alone ([0, fluidCount): owned and ghost fluid), in cells_'s cells and window, built
-    // with it; only while a model queries it (at a fresh start, before every evaluation).
+    // The fluid alone ([0, fluidCount): owned and ghost fluid) in cells_'s cells and window,
+    // selected from it after each build; only in 3D while a model sums the fluid around the walls
+    // (at a fresh start, every evaluation).
     std::optional<CellList<Dim>> fluidCells_;
     RateFields<Dim> rates_;
     AnyIntegrator<Dim> integrator_;

@@ -14,11 +14,11 @@
 //                                                 evaluation (beforeRates, the walls' continuity)?
 // initialise, beforeRates and the walls' continuity (sph/walls/WallContinuity.hpp) sum only the
 // fluid around each wall particle: fluidCells lists the fluid, maybe with the walls, which the
-// sums skip (isFluid). Where the model says it sums, the solver hands it a list of the fluid alone,
-// [0, fluidCount) selected from the full list (CellList::selectFirst), so a wall particle searches
-// no walls, and one far from the water finds its cells empty; the fluid comes in the full list's
-// cell-and-id order, so the sums are bit for bit the same. Elsewhere it hands the full list, and
-// builds nothing for the walls.
+// sums skip (isFluid). Where the model says it sums, the solver hands it (in 3D) a list of the fluid
+// alone, [0, fluidCount) selected from the full list (CellList::selectFirst), so a wall particle
+// searches no walls, and one far from the water finds its cells empty; the fluid comes in the full
+// list's cell-and-id order, so the sums are bit for bit the same. Elsewhere (and in 2D, where it
+// does not pay: lib/time/Simulation.cpp) it hands the full list, and builds nothing for the walls.
 #include "core/ModelEntries.hpp"
 #include "sph/ModelContext.hpp"
 #include "sph/PairTerms.hpp"
