@@ -1,6 +1,6 @@
 #pragma once
 // Which particles a process of a domain decomposition copies to which (the ghosts), and the
-// periodic images among them: for the solver (time/SimulationParallel.cpp) and decomposeCase.
+// periodic images among them: for the solver (time/SimulationParallel.hpp) and decomposeCase.
 // A particle goes to every other process whose part of the domain (its box cut to the domain)
 // lies within the halo of it; along a periodic axis its images x +- L too, to any process, the
 // owner itself included, and a process's part counts at x +- L as well (see GhostSelection).

@@ -54,6 +54,8 @@ RunTime<Dim>::RunTime(const CaseSetup& setup, Simulation<Dim>& simulation, const
     if (control_.dropLeavingParticles) {
         fmt::print(log_, "Leaving     : fluid particles that leave the domain are dropped and counted "
                          "(particlesLeavingDomain drop), in postProcessing/droppedParticles\n\n");
+    }
+    if (control_.dropLeavingParticles && master()) {
         dropped_ = DatFile(setup.caseDir / "postProcessing" / "droppedParticles" / postProcessingTimeName(startTime_) /
                            "droppedParticles.dat");
         dropped_.writeLine("# fluid particles dropped from the run when they left the domain");
@@ -185,13 +187,13 @@ void RunTime<Dim>::report(double dt)
 template <int Dim>
 void RunTime<Dim>::reportDropped()
 {
-    const auto& p = simulation_.particles();
     fmt::print(log_, "    Dropped {} fluid particle{} that left the domain at time {:.6g} ({} in all, {} fluid left)\n",
                simulation_.droppedLastStep(), simulation_.droppedLastStep() == 1 ? "" : "s", simulation_.time(),
-               simulation_.droppedTotal(), p.fluidCount);
+               simulation_.droppedTotal(), simulation_.fluidLeft());
     if (dropped_.isOpen())
         dropped_.writeLine(fmt::format("{:.9g} {} {} {} {}", simulation_.time(), simulation_.step(),
-                                       simulation_.droppedLastStep(), simulation_.droppedTotal(), p.fluidCount));
+                                       simulation_.droppedLastStep(), simulation_.droppedTotal(),
+                                       simulation_.fluidLeft()));
 }
 
 template <int Dim>

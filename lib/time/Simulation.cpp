@@ -6,6 +6,7 @@
 #include "sph/FluidRates.hpp"
 #include "sph/density/SummationDensity.hpp"
 #include "time/RunError.hpp"
+#include "time/SimulationParallel.hpp" // members of the domain decomposition, instantiated below
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -69,10 +70,7 @@ Simulation<Dim>::Simulation(const CaseSetup& setup, ParticleSet<Dim> particles, 
       reorderEvery_(setup.control.reorderEvery), dropLeaving_(setup.control.dropLeavingParticles),
       damping_(setup.damping), time_(startTime), step_(startStep), deltaT_(setup.control.deltaT)
 {
-    if (decomposed()) {
-        refuseUndecomposable(domain);
-        decomposeAtStart();
-    }
+    if (decomposed()) decomposeAtStart();
     if (formulation_.terms.transportVelocity()) {
         // v~ - v comes from a restart's state.h5; a fresh start (or a state written without
         // the transport velocity) starts from v~ = v.
@@ -481,17 +479,20 @@ void Simulation<Dim>::shiftParticles(double dt)
 // With particlesLeavingDomain: drop, the fluid particles outside the domain at the end of a step
 // leave the arrays (every per-particle field and the integrator's history with them), before the
 // cell list, which has no place for them, is built. A particle with a value that is not finite
-// is not dropped: checkParticles stops the run on it, as it would without the option.
+// is not dropped: checkParticles stops the run on it, as it would without the option. With a
+// domain decomposition each process drops its own, and where any did, all choose the ghosts
+// again (a copy of a dropped particle must not stay).
 template <int Dim>
 void Simulation<Dim>::dropLeavingParticles()
 {
     droppedLastStep_ = 0;
     if (!dropLeaving_) return;
     const auto& p = particles_;
-    leaving_.assign(p.fluidCount, 0);
+    const std::size_t owned = p.fluid().end;
+    leaving_.assign(owned, 0);
     std::size_t count = 0;
 #pragma omp parallel for schedule(static) reduction(+ : count)
-    for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(p.fluidCount); ++ii) {
+    for (std::ptrdiff_t ii = 0; ii < static_cast<std::ptrdiff_t>(owned); ++ii) {
         const std::size_t i = static_cast<std::size_t>(ii);
         if (!p.position[i].allFinite()) continue;
         bool inside = true;
@@ -502,16 +503,22 @@ void Simulation<Dim>::dropLeavingParticles()
             ++count;
         }
     }
-    if (count == 0) return;
+    const std::size_t everywhere = decomposed() ? communicator_.sum(count) : count;
+    if (everywhere == 0) return;
+    if (decomposed()) stripGhosts();
     removal_.compute(leaving_, p.fluidCount, p.size());
     removal_.apply(particles_);
     removal_.apply(walls_.viscousVelocity);
     removal_.apply(walls_.conducts);
     removal_.apply(walls_.conductionTemperature);
+    removal_.apply(walls_.spsStress);
+    removal_.apply(rates_.backgroundAcceleration);
     std::visit([&](auto& integrator) { integrator.remove(removal_); }, integrator_);
     rates_.resize(particles_.size()); // evaluated again before the next step
-    droppedLastStep_ = count;
-    droppedTotal_ += count;
+    if (decomposed()) migrateAndChooseGhosts();
+    droppedLastStep_ = everywhere;
+    droppedTotal_ += everywhere;
+    fluidLeft_ = decomposed() ? communicator_.sum(particles_.fluid().size()) : particles_.fluidCount;
 }
 
 // A step that failed leaves the particles as they were before it, for writing the last good

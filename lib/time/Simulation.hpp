@@ -97,6 +97,8 @@ public:
     // The fluid particles dropped by the last step, and since the start of this run.
     std::size_t droppedLastStep() const { return droppedLastStep_; }
     std::size_t droppedTotal() const { return droppedTotal_; }
+    // The fluid particles of every process after the last drop.
+    std::size_t fluidLeft() const { return fluidLeft_; }
 
     double time() const { return time_; }
     long long step() const { return step_; }
@@ -139,13 +141,14 @@ private:
     [[noreturn]] void failEverywhere(const std::optional<std::string>& localMessage) const;
     void failIfAny(const std::optional<std::string>& localMessage) const;
 
-    // The domain decomposition (time/SimulationParallel.cpp), with more than one process only.
+    // The domain decomposition (time/SimulationParallel.hpp), with more than one process only.
     bool decomposed() const { return communicator_.parallel(); }
-    void refuseUndecomposable(const DomainBounds& domain) const;
     void decomposeAtStart();
     void computeBoxes(bool fromAllParticles);
     bool redistributionDue() const;
     void redistribute();
+    void stripGhosts();
+    void migrateAndChooseGhosts();
     void addGhosts();
     void refreshGhosts();
     std::optional<std::size_t> setCellWindow();
@@ -196,7 +199,7 @@ private:
     double wallTime_ = 0.0; // the time the moving walls are at
     ParticleRemoval removal_;
     std::vector<std::uint8_t> leaving_;
-    std::size_t droppedLastStep_ = 0, droppedTotal_ = 0;
+    std::size_t droppedLastStep_ = 0, droppedTotal_ = 0, fluidLeft_ = 0;
     WallFields<Dim> walls_;
     double time_;
     long long step_;

@@ -122,6 +122,16 @@ def coarsen(case, factor=2):
     return dx
 
 
+def pouring_tank(name):
+    """The hydrostatic tank without its right wall, its floor 0.2 m longer than the water: the
+    water pours over the floor's edge and out of the domain (particlesLeavingDomain)."""
+    case = prepare("tests/integration/cases/hydrostaticTank", name)
+    edit(f"{case}/system/particleDict", "sides: [left, right, bottom]", "sides: [left, bottom]")
+    edit(f"{case}/system/particleDict", "tank:  { type: wall,  shape: box, min: (0 0), max: (1 1.5)",
+         "tank:  { type: wall,  shape: box, min: (0 0), max: (1.2 1.5)")
+    return case
+
+
 def resize_cavity(case, n):
     """Sets a copied shear-driven cavity (tutorials/shearDrivenCavity*) to n x n fluid
     particles: dx = L/n (L the side of its region 'water'), and the lid 4 dx over the side walls

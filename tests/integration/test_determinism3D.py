@@ -5,10 +5,9 @@ generalised walls, the box on the floor) and the benchmark's water column with t
 steps leave the same state.h5, bit for bit, matched by particle id:
   threads     on 1 and on 2 OpenMP threads;
   reordering  with the particles reordered by cell every step (reorderEvery 1) and never;
-  parallel    on 2 MPI processes (rcb) and serially (label mpi); the seed case for 150 steps only:
-              from step 156 on its two runs part in the last bits (1866 of 32,441 velocities at
-              step 200), with the solver before the fluid's cell list (b6b6297) too: a fault of
-              the decomposition with these walls, to be found, not of the walls' list.
+  parallel    on 2 MPI processes (rcb) and serially (label mpi). (Before e75fa18 the seed case's
+              two runs parted in the last bits from step 156 on; since the ghosts serve several
+              steps with a skin of h they agree, checked to 500 steps.)
 Usage: test_determinism3D.py threads|reordering|parallel"""
 import os
 import subprocess
@@ -28,7 +27,6 @@ def seed_preset(case):
 
 CASES = [("tutorials/damBreak3D", "determinism3DDamBreak", 4e-4, lambda case: None),
          ("applications/utilities/benchmark/waterColumn3D", "determinism3DSeed", 4e-4, seed_preset)]
-PARALLEL_STEPS = {"determinism3DSeed": 150}
 
 
 def settings(dt, steps):
@@ -91,9 +89,8 @@ def main(which):
                 b = run_steps(source, f"{name}Reorder1", dt, change, 1, reorder_every=1)
                 compare(name, a, b, "with reordering every step and without")
             else:
-                steps = PARALLEL_STEPS.get(name, STEPS)
-                a = run_steps(source, f"{name}Serial", dt, change, 1, steps=steps)
-                b = run_steps(source, f"{name}Np2", dt, change, 1, processes=2, steps=steps)
+                a = run_steps(source, f"{name}Serial", dt, change, 1)
+                b = run_steps(source, f"{name}Np2", dt, change, 1, processes=2)
                 compare(name, a, b, "on 2 processes and serially")
         except AssertionError as error:  # run the other case too, then fail
             print(f"FAILED: {error}")

@@ -7,12 +7,9 @@ dropped and written."""
 import os
 
 import numpy as np
-from mareaCase import check, edit, prepare, read_state, run, time_directories
+from mareaCase import check, edit, pouring_tank, read_state, run, time_directories
 
-case = prepare("tests/integration/cases/hydrostaticTank", "droppingParticles")
-edit(f"{case}/system/particleDict", "sides: [left, right, bottom]", "sides: [left, bottom]")
-edit(f"{case}/system/particleDict", "tank:  { type: wall,  shape: box, min: (0 0), max: (1 1.5)",
-     "tank:  { type: wall,  shape: box, min: (0 0), max: (1.2 1.5)")
+case = pouring_tank("droppingParticles")
 run("genParticles", case)
 start = read_state(f"{case}/constant/particles.h5")
 fluid0, walls0 = int((start["kind"] == 0).sum()), int((start["kind"] == 1).sum())

@@ -14,6 +14,8 @@ and split, and a run restarts on any process count.
             the periodic axis (simple, n = (np 1)), so that periodic images cross processes
   periodicCrossing  poiseuille with its fluid at 1 cm/s along the periodic axis, so that particles
             cross the period while the ghosts serve: np 2 and np 3 against serial
+  dropping  the tank whose water pours out of the domain, with particlesLeavingDomain: drop: np 2
+            and np 3 (rcb) against serial at every write, and the same droppedParticles.dat
   errors    np 2 without -parallel, and numberOfSubdomains other than np: exit status 1, one message;
             an unstable run: exit status 2, one message, the last good state written
 The argument picks one; ctest runs each as its own test (label mpi, one at a time)."""
@@ -22,7 +24,7 @@ import re
 import sys
 
 import numpy as np
-from mareaCase import check, prepare, read_state, read_vtp, resize_cavity, run, set_dx, time_directories
+from mareaCase import check, pouring_tank, prepare, read_state, read_vtp, resize_cavity, run, set_dx, time_directories
 import subprocess
 
 MPIEXEC = os.environ.get("MAREA_MPIEXEC", "mpirun")
@@ -212,6 +214,32 @@ def test_periodic_crossing():
         same_state(serial, case, last, f"crossing np {processes} (fluid through the periodic boundary)")
 
 
+def test_dropping():
+    """Particles dropped where they leave the domain: each process drops its own, every process
+    then chooses its ghosts again; the runs go on as the serial one does."""
+    args = ["-set", "controlDict/endTime=0.6", "-set", "controlDict/writeInterval=0.2",
+            "-set", "controlDict/particlesLeavingDomain=drop"]
+
+    def pouring(name):
+        case = pouring_tank(name)
+        run("genParticles", case)
+        return case
+
+    serial = pouring("parallelDropping")
+    run("wcsph", serial, *args)
+    counts = np.loadtxt(f"{serial}/postProcessing/droppedParticles/0/droppedParticles.dat", ndmin=2)
+    check(counts[-1, 3] > 0, f"serial: {int(counts[-1, 3])} particles dropped by t = 0.6 s")
+    for processes in (2, 3):
+        case = pouring(f"parallelDropping{processes}")
+        log = run_parallel(case, processes, "-parallel", *args, decomposition=rcb(processes))
+        check(f"Dropped {int(counts[-1, 3])} fluid particles that left the domain" in log,
+              f"dropping np {processes}: the log counts the serial run's {int(counts[-1, 3])} particles")
+        theirs = np.loadtxt(f"{case}/postProcessing/droppedParticles/0/droppedParticles.dat", ndmin=2)
+        check(np.array_equal(counts, theirs), f"dropping np {processes}: droppedParticles.dat is the serial run's")
+        for time in time_directories(serial):
+            same_state(serial, case, time, f"dropping np {processes}")
+
+
 def test_errors():
     case = case_copy("parallelErrors", "tutorials/damBreak", lambda case: None)
     log = run_parallel(case, 2, expect=1)
@@ -234,5 +262,5 @@ def test_errors():
 
 
 {"damBreak": test_dam_break, "restart": test_restart, "cavity": test_cavity, "periodic": test_periodic,
-     "periodicCrossing": test_periodic_crossing, "verlet": test_verlet,
+     "periodicCrossing": test_periodic_crossing, "verlet": test_verlet, "dropping": test_dropping,
  "errors": test_errors}[sys.argv[1]]()

@@ -1,3 +1,7 @@
+#pragma once
+// Included once, by Simulation.cpp, which instantiates the class for 2-D and 3-D: the members of
+// a Simulation that serve its domain decomposition, kept apart for reading.
+//
 // The domain decomposition of a Simulation (more than one process; docs/parallel.md). Each
 // process owns the particles in its box (parallel/Decomposition.hpp) and holds ghosts of the
 // others' particles within the halo of it, a kernel radius and a skin. Ownership changes only at
@@ -71,19 +75,6 @@ void Simulation<Dim>::forEachStateField(Op&& op)
     visit([&](auto& field) {
         if (used[k++]) op(field);
     });
-}
-
-template <int Dim>
-void Simulation<Dim>::refuseUndecomposable(const DomainBounds& domain) const
-{
-    const DecompositionSettings& s = *setup_.decomposition;
-    auto refuse = [&](const std::string& problem, const std::string& hint) {
-        throw InputError(decomposeParDictName, s.subdomainsLine, "numberOfSubdomains", problem, hint);
-    };
-    (void)domain;
-    if (setup_.control.dropLeavingParticles)
-        refuse("'particlesLeavingDomain: drop' (system/controlDict) runs on one process only in this version",
-               "remove it, or run serially");
 }
 
 template <int Dim>
@@ -170,10 +161,8 @@ template <int Dim>
 void Simulation<Dim>::redistribute()
 {
     ++redistributions_;
+    stripGhosts();
     auto& p = particles_;
-    forEachStateField([&](auto& field) { halo_.strip(field); });
-    p.fluidCount -= p.ghostFluid;
-    p.ghostFluid = p.ghostWalls = 0;
     if (balanceEvery_ > 0 && step_ > 0 && step_ % balanceEvery_ == 0) {
         const double load = static_cast<double>(p.fluidCount) + wallWeight * static_cast<double>(p.wallCount());
         const double mean = communicator_.sum(load) / communicator_.size();
@@ -182,6 +171,24 @@ void Simulation<Dim>::redistribute()
             ++resplits_;
         }
     }
+    migrateAndChooseGhosts();
+}
+
+// Leaves each process its own particles, fluid first, as before the ghosts were added.
+template <int Dim>
+void Simulation<Dim>::stripGhosts()
+{
+    auto& p = particles_;
+    forEachStateField([&](auto& field) { halo_.strip(field); });
+    p.fluidCount -= p.ghostFluid;
+    p.ghostFluid = p.ghostWalls = 0;
+}
+
+// After stripGhosts: each particle goes to the process whose box holds it, then the ghosts.
+template <int Dim>
+void Simulation<Dim>::migrateAndChooseGhosts()
+{
+    auto& p = particles_;
     std::vector<int> destination(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) destination[i] = ownerOf(boxes_, p.position[i].data(), Dim);
     migration_.plan(communicator_, destination, p.fluidCount);
@@ -416,39 +423,5 @@ std::string Simulation<Dim>::describeDecomposition()
     text += fmt::format("  imbalance (largest load / mean): {:.3f}\n", largest / (total / communicator_.size()));
     return text;
 }
-
-// The members of this file (Simulation.cpp instantiates the class).
-template void Simulation<2>::refuseUndecomposable(const DomainBounds&) const;
-template void Simulation<2>::computeBoxes(bool);
-template void Simulation<2>::decomposeAtStart();
-template void Simulation<2>::addGhosts();
-template typename Simulation<2>::GatheredHistory Simulation<2>::gatherHistory();
-template void Simulation<2>::resumeDecomposedIntegrator(const StateFileData&, Verlet<2>&);
-template bool Simulation<2>::redistributionDue() const;
-template void Simulation<2>::redistribute();
-template void Simulation<2>::refreshGhosts();
-template std::optional<std::size_t> Simulation<2>::setCellWindow();
-template void Simulation<2>::placeImages();
-template void Simulation<2>::countWraps();
-template std::array<int, 2> Simulation<2>::ghostShift(const Halo::Image&) const;
-template void Simulation<2>::checkDisplacement();
-template const ParticleSet<2>& Simulation<2>::allParticles();
-template std::string Simulation<2>::describeDecomposition();
-template void Simulation<3>::refuseUndecomposable(const DomainBounds&) const;
-template void Simulation<3>::computeBoxes(bool);
-template void Simulation<3>::decomposeAtStart();
-template void Simulation<3>::addGhosts();
-template typename Simulation<3>::GatheredHistory Simulation<3>::gatherHistory();
-template void Simulation<3>::resumeDecomposedIntegrator(const StateFileData&, Verlet<3>&);
-template bool Simulation<3>::redistributionDue() const;
-template void Simulation<3>::redistribute();
-template void Simulation<3>::refreshGhosts();
-template std::optional<std::size_t> Simulation<3>::setCellWindow();
-template void Simulation<3>::placeImages();
-template void Simulation<3>::countWraps();
-template std::array<int, 3> Simulation<3>::ghostShift(const Halo::Image&) const;
-template void Simulation<3>::checkDisplacement();
-template const ParticleSet<3>& Simulation<3>::allParticles();
-template std::string Simulation<3>::describeDecomposition();
 
 } // namespace marea
