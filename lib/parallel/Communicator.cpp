@@ -10,6 +10,21 @@ namespace marea {
 
 namespace {
 
+// Wall seconds this process spent in MPI calls (see Communicator::secondsInCalls).
+double callSeconds = 0.0;
+
+// Adds the seconds of its scope to callSeconds; in the parallel branch of each operation.
+class CallTimer {
+public:
+    CallTimer() : start_(MPI_Wtime()) {}
+    ~CallTimer() { callSeconds += MPI_Wtime() - start_; }
+    CallTimer(const CallTimer&) = delete;
+    CallTimer& operator=(const CallTimer&) = delete;
+
+private:
+    double start_;
+};
+
 bool mpiRunning()
 {
     int initialised = 0, finalised = 0;
@@ -46,6 +61,7 @@ template <class T>
 T reduce(T local, MPI_Datatype type, MPI_Op op, int size)
 {
     if (size == 1) return local;
+    const CallTimer timer;
     T global{};
     MPI_Allreduce(&local, &global, 1, type, op, MPI_COMM_WORLD);
     return global;
@@ -93,6 +109,7 @@ bool Communicator::any(bool local) const
 void Communicator::allReduce(std::vector<double>& values, Reduction op) const
 {
     if (size_ == 1 || values.empty()) return;
+    const CallTimer timer;
     const MPI_Op mpiOp = op == Reduction::sum ? MPI_SUM : op == Reduction::min ? MPI_MIN : MPI_MAX;
     MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, mpiOp, MPI_COMM_WORLD);
 }
@@ -100,6 +117,7 @@ void Communicator::allReduce(std::vector<double>& values, Reduction op) const
 void Communicator::broadcast(std::string& text, int root) const
 {
     if (size_ == 1) return;
+    const CallTimer timer;
     unsigned long long length = text.size();
     MPI_Bcast(&length, 1, MPI_UNSIGNED_LONG_LONG, root, MPI_COMM_WORLD);
     text.resize(length);
@@ -109,6 +127,7 @@ void Communicator::broadcast(std::string& text, int root) const
 std::vector<std::size_t> Communicator::exchangeCounts(const std::vector<std::size_t>& sendCounts) const
 {
     if (size_ == 1) return sendCounts;
+    const CallTimer timer;
     std::vector<unsigned long long> send(sendCounts.begin(), sendCounts.end()), receive(sendCounts.size());
     MPI_Alltoall(send.data(), 1, MPI_UNSIGNED_LONG_LONG, receive.data(), 1, MPI_UNSIGNED_LONG_LONG, MPI_COMM_WORLD);
     return {receive.begin(), receive.end()};
@@ -121,6 +140,7 @@ void Communicator::exchange(const std::byte* send, const std::vector<std::size_t
         std::copy(send, send + sendCounts[0], receive);
         return;
     }
+    const CallTimer timer;
     const std::vector<int> sc = asInts(sendCounts), rc = asInts(receiveCounts);
     const std::vector<int> so = offsetsOf(sc), ro = offsetsOf(rc);
     MPI_Alltoallv(send, sc.data(), so.data(), MPI_BYTE, receive, rc.data(), ro.data(), MPI_BYTE, MPI_COMM_WORLD);
@@ -146,6 +166,7 @@ std::vector<std::byte> Communicator::gatherTo(const std::vector<std::byte>& loca
         if (counts) *counts = {local.size()};
         return local;
     }
+    const CallTimer timer;
     const bool everywhere = root < 0;
     unsigned long long mine = local.size();
     std::vector<unsigned long long> all(static_cast<std::size_t>(size_));
@@ -172,7 +193,14 @@ std::vector<std::byte> Communicator::gatherTo(const std::vector<std::byte>& loca
 
 void Communicator::barrier() const
 {
-    if (size_ > 1) MPI_Barrier(MPI_COMM_WORLD);
+    if (size_ == 1) return;
+    const CallTimer timer;
+    MPI_Barrier(MPI_COMM_WORLD);
+}
+
+double Communicator::secondsInCalls()
+{
+    return callSeconds;
 }
 
 } // namespace marea

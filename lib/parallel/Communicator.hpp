@@ -55,6 +55,10 @@ public:
 
     void barrier() const;
 
+    // Wall seconds this process has spent in the operations above with more than one process:
+    // the transfers, and the waits for the slowest process at each collective (busy-polling).
+    static double secondsInCalls();
+
 private:
     Communicator(int rank, int size) : rank_(rank), size_(size) {}
     std::vector<std::byte> gatherTo(const std::vector<std::byte>& local, int root,

@@ -86,6 +86,7 @@ void RunTime<Dim>::start()
     warnFixedStep();
     startSeconds_ = clockSeconds();
     startPhases_ = simulation_.phases();
+    startCallSeconds_ = Communicator::secondsInCalls();
     fmt::print(log_, "Starting time loop\n\n");
 }
 
@@ -274,6 +275,7 @@ RunSummary RunTime<Dim>::end()
                    simulation_.redistributions(), summary.steps, simulation_.resplits(),
                    simulation_.describeDecomposition());
     printTimeShares(summary);
+    if (simulation_.communicator().parallel()) printCallSeconds();
     const auto& p = simulation_.particles();
     const std::size_t ownedParticles = simulation_.communicator().sum(p.fluid().size() + p.walls().size());
     fmt::print(log_, "{} steps, {:.3g} particle-steps/s\n\nEnd\n", summary.steps,
@@ -295,6 +297,21 @@ void RunTime<Dim>::printTimeShares(const RunSummary& s) const
                "ClockTime by part: start {:.2f} s (first rates, initial state), steps {:.2f} s (neighbour search "
                "{:.2f}, pair loops {:.2f}, the rest {:.2f}), writes {:.2f} s, function objects {:.2f} s\n",
                startSeconds_, steps, neighbours, pairs, steps - neighbours - pairs, writes, functionSeconds_);
+}
+
+// The seconds of the steps, writes and function objects spent in MPI calls: what the exchanges
+// cost and how long each process waited for the slowest (OpenMPI busy-polls while it waits).
+// Collective.
+template <int Dim>
+void RunTime<Dim>::printCallSeconds() const
+{
+    const Communicator& processes = simulation_.communicator();
+    const double mine = Communicator::secondsInCalls() - startCallSeconds_;
+    const double least = processes.min(mine), most = processes.max(mine);
+    fmt::print(log_,
+               "MPI calls : {:.2f} s of the above on the master, {:.2f} to {:.2f} s over the processes (the transfers, "
+               "and the waits for the slowest process at each collective)\n",
+               mine, least, most);
 }
 
 template class RunTime<2>;

@@ -67,6 +67,7 @@ private:
     void report(double dt);
     void reportDropped();
     void printTimeShares(const RunSummary& summary) const;
+    void printCallSeconds() const;
     void warnFixedStep();
     double clockSeconds() const;
 
@@ -87,9 +88,10 @@ private:
     long long firstStep_ = 0;
     double lastReport_ = -1.0;
     // Where the clock time went, for the summary at the end (besides Simulation::phases()).
-    double startSeconds_ = 0.0;    // from construction to the first step: header, first rates, initial state
-    PhaseSeconds startPhases_;     // the simulation's phases by then
-    double functionSeconds_ = 0.0; // function objects during the steps
+    double startSeconds_ = 0.0;     // from construction to the first step: header, first rates, initial state
+    PhaseSeconds startPhases_;      // the simulation's phases by then
+    double startCallSeconds_ = 0.0; // this process's seconds in MPI calls by then
+    double functionSeconds_ = 0.0;  // function objects during the steps
 
     const char* criterion_ = "deltaT";
     const char* stopReason_ = nullptr;
