@@ -4,8 +4,12 @@
 // the arguments are rewritten before CLI11 sees them. CLI11's own error texts ("The
 // following argument was not expected", "Value 0 not in range 1 to 1.8e308") become marea's:
 // the option, what it expects, and where to look.
+#include "core/InputError.hpp"
+
 #include <CLI/CLI.hpp>
 
+#include <exception>
+#include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +32,22 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv);
 // The message parseCommandLine prints for a bad command line (without the leading
 // "--> marea error: "), or nullopt when argv is good; for tests. Parses into app.
 std::optional<std::string> commandLineError(CLI::App& app, int argc, char** argv);
+
+// Runs an application's work (body returns its exit status) and turns what it throws into
+// marea's message on stderr and exit status: 1 for bad input (InputError), 3 for anything else.
+template <class Body>
+int runReportingErrors(Body&& body)
+{
+    try {
+        return body();
+    } catch (const InputError& e) {
+        std::cerr << "\n--> marea error: " << e.what() << "\n";
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << "\n--> marea error: " << e.what() << "\n";
+        return 3;
+    }
+}
 
 // Validators with marea's wording: "expected a whole number >= 1, got '0'".
 CLI::Validator wholeNumberAtLeast(long long min);

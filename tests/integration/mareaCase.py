@@ -211,6 +211,20 @@ def check_contained_and_conserved(case, lower, upper, where, label="", margin=0.
     check_particles_conserved(case, label)
 
 
+def check_each(cases, test):
+    """test(case) for every case, all of them run even where one fails; then fails naming every
+    failure."""
+    failures = []
+    for case in cases:
+        try:
+            test(case)
+        except AssertionError as error:
+            print(f"FAILED: {error}")
+            failures.append(str(error))
+    if failures:
+        raise AssertionError("; ".join(failures))
+
+
 def check(condition, message):
     if not condition:
         raise AssertionError(message)

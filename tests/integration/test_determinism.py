@@ -15,7 +15,7 @@ import os
 import sys
 
 import numpy as np
-from mareaCase import check, edit, prepare, read_state, resize_cavity, run, time_directories
+from mareaCase import check, check_each, edit, prepare, read_state, resize_cavity, run, time_directories
 
 STEPS = 200
 
@@ -85,22 +85,18 @@ def compare(name, a, b, what):
 
 
 def main(which):
-    failures = []
-    for tutorial, name, dt, resize in CASES:
-        try:
-            if which == "threads":
-                a = run_steps(tutorial, f"{name}Threads1", dt, resize, 1, 20)
-                b = run_steps(tutorial, f"{name}Threads2", dt, resize, 2, 20)
-                compare(name, a, b, "on 1 and 2 threads")
-            else:
-                a = run_steps(tutorial, f"{name}Reorder0", dt, resize, 1, 0)
-                b = run_steps(tutorial, f"{name}Reorder1", dt, resize, 1, 1)
-                compare(name, a, b, "with reordering every step and without")
-        except AssertionError as error:  # run the other case too, then fail
-            print(f"FAILED: {error}")
-            failures.append(str(error))
-    if failures:
-        raise AssertionError("; ".join(failures))
+    def test(case):
+        tutorial, name, dt, resize = case
+        if which == "threads":
+            a = run_steps(tutorial, f"{name}Threads1", dt, resize, 1, 20)
+            b = run_steps(tutorial, f"{name}Threads2", dt, resize, 2, 20)
+            compare(name, a, b, "on 1 and 2 threads")
+        else:
+            a = run_steps(tutorial, f"{name}Reorder0", dt, resize, 1, 0)
+            b = run_steps(tutorial, f"{name}Reorder1", dt, resize, 1, 1)
+            compare(name, a, b, "with reordering every step and without")
+
+    check_each(CASES, test)
 
 
 if __name__ == "__main__":

@@ -14,7 +14,7 @@ import subprocess
 import sys
 
 import numpy as np
-from mareaCase import check, coarsen, prepare, read_state, run, time_directories
+from mareaCase import check, check_each, coarsen, prepare, read_state, run, time_directories
 from test_determinism import compare
 
 STEPS = 200  # as test_determinism.py: reordering changes no sum until particles change cells
@@ -77,26 +77,22 @@ def run_steps(source, name, dt, change, threads, reorder_every=20, processes=1, 
 
 
 def main(which):
-    failures = []
-    for source, name, dt, change in CASES:
-        try:
-            if which == "threads":
-                a = run_steps(source, f"{name}Threads1", dt, change, 1)
-                b = run_steps(source, f"{name}Threads2", dt, change, 2)
-                compare(name, a, b, "on 1 and 2 threads")
-            elif which == "reordering":
-                a = run_steps(source, f"{name}Reorder0", dt, change, 1, reorder_every=0)
-                b = run_steps(source, f"{name}Reorder1", dt, change, 1, reorder_every=1)
-                compare(name, a, b, "with reordering every step and without")
-            else:
-                a = run_steps(source, f"{name}Serial", dt, change, 1)
-                b = run_steps(source, f"{name}Np2", dt, change, 1, processes=2)
-                compare(name, a, b, "on 2 processes and serially")
-        except AssertionError as error:  # run the other case too, then fail
-            print(f"FAILED: {error}")
-            failures.append(str(error))
-    if failures:
-        raise AssertionError("; ".join(failures))
+    def test(case):
+        source, name, dt, change = case
+        if which == "threads":
+            a = run_steps(source, f"{name}Threads1", dt, change, 1)
+            b = run_steps(source, f"{name}Threads2", dt, change, 2)
+            compare(name, a, b, "on 1 and 2 threads")
+        elif which == "reordering":
+            a = run_steps(source, f"{name}Reorder0", dt, change, 1, reorder_every=0)
+            b = run_steps(source, f"{name}Reorder1", dt, change, 1, reorder_every=1)
+            compare(name, a, b, "with reordering every step and without")
+        else:
+            a = run_steps(source, f"{name}Serial", dt, change, 1)
+            b = run_steps(source, f"{name}Np2", dt, change, 1, processes=2)
+            compare(name, a, b, "on 2 processes and serially")
+
+    check_each(CASES, test)
 
 
 if __name__ == "__main__":

@@ -94,14 +94,8 @@ int main(int argc, char** argv)
     app.add_option("--case", caseDir, "case directory (default: the current one)");
     app.set_version_flag("--version", MAREA_VERSION);
     if (const auto status = parseCommandLine(app, argc, argv)) return *status;
-    try {
+    return runReportingErrors([&] {
         const ParticleFileData file = readParticleFile(caseDir / "constant" / "particles.h5");
         return file.dimension == 3 ? decomposeCase<3>(caseDir, file) : decomposeCase<2>(caseDir, file);
-    } catch (const InputError& e) {
-        std::cerr << "\n--> marea error: " << e.what() << "\n";
-        return 1;
-    } catch (const std::exception& e) {
-        std::cerr << "\n--> marea error: " << e.what() << "\n";
-        return 3;
-    }
+    });
 }

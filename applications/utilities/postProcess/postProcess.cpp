@@ -134,20 +134,14 @@ int main(int argc, char** argv)
     app.add_flag("--noZero", o.noZero, "leave out time 0 (the initial fields)");
     app.set_version_flag("--version", MAREA_VERSION);
     if (const auto status = parseCommandLine(app, argc, argv)) return *status;
-    try {
+    return runReportingErrors([&] {
         const ParticleFileData file = readParticleFile(o.caseDir / "constant" / "particles.h5");
         const CaseSetup setup = readCase(o.caseDir, file.dimension, {});
         if (file.dimension == 3)
             process<3>(setup, file, o);
         else
             process<2>(setup, file, o);
-    } catch (const InputError& e) {
-        std::cerr << "\n--> marea error: " << e.what() << "\n";
-        return 1;
-    } catch (const std::exception& e) {
-        std::cerr << "\n--> marea error: " << e.what() << "\n";
-        return 3;
-    }
-    std::cout << "\nEnd\n";
-    return 0;
+        std::cout << "\nEnd\n";
+        return 0;
+    });
 }
