@@ -157,8 +157,23 @@ void RunTime<Dim>::step()
     if (control_.runTimeModifiable) {
         std::optional<ControlSettings> changed;
         if (master()) changed = watcher_.poll(clock, log_);
-        if (processes.any(changed.has_value()) && !changed)
-            changed = readControlDict(setup_.caseDir, controlOverrides(setup_));
+        if (processes.any(changed.has_value())) {
+            // The others read the file the master read; one that finds it broken (an editor still
+            // writing it) keeps every process on the settings it had, rather than some on each.
+            bool broken = false;
+            if (!changed) {
+                try {
+                    changed = readControlDict(setup_.caseDir, controlOverrides(setup_));
+                } catch (const InputError&) {
+                    broken = true;
+                }
+            }
+            if (processes.any(broken)) {
+                changed.reset();
+                fmt::print(log_, "    system/controlDict changed again while being read; the run goes on with the "
+                                 "settings it had until the next change\n");
+            }
+        }
         if (changed) {
             control_ = *changed;
             schedule_.emplace(control_, simulation_.time(), clock);
