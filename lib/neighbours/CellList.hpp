@@ -64,17 +64,29 @@ public:
     void setWindow(const std::array<std::int64_t, Dim>& first, const std::array<std::int64_t, Dim>& last)
     {
         if (anyPeriodic_ && !unwrapped_) throw std::invalid_argument("a window of the cells along a periodic axis");
-        cellCount_ = 1;
+        std::int64_t count = 1;
+        std::array<std::int64_t, Dim> offset{}, window{};
         for (int d = 0; d < Dim; ++d) {
             // Along an unwrapped periodic axis the images lie in cells past either end of the grid.
-            const std::int64_t from = first[static_cast<std::size_t>(d)], to = last[static_cast<std::size_t>(d)];
+            const std::size_t k = static_cast<std::size_t>(d);
+            const std::int64_t from = first[k], to = last[k];
             const std::int64_t lo = periodic_[d] ? from : 0, hi = periodic_[d] ? std::max(from, to) : cells_[d] - 1;
-            offset_[d] = std::clamp<std::int64_t>(first[static_cast<std::size_t>(d)], lo, hi);
-            window_[d] = std::clamp<std::int64_t>(last[static_cast<std::size_t>(d)], offset_[d], hi) - offset_[d] + 1;
-            cellCount_ *= window_[d];
+            offset[k] = std::clamp<std::int64_t>(from, lo, hi);
+            window[k] = std::clamp<std::int64_t>(to, offset[k], hi) - offset[k] + 1;
+            count *= window[k];
         }
-        if (cellCount_ >= static_cast<std::int64_t>(std::numeric_limits<std::uint32_t>::max()))
+        if (count >= static_cast<std::int64_t>(std::numeric_limits<std::uint32_t>::max()))
             throw std::invalid_argument("a process's window holds more than 4e9 cells of the neighbour search");
+        bool same = count == cellCount_;
+        for (int d = 0; d < Dim; ++d)
+            same = same && offset[static_cast<std::size_t>(d)] == offset_[d] &&
+                   window[static_cast<std::size_t>(d)] == window_[d];
+        if (same) return; // the last build's counts stay, for splitting the next one among the threads
+        for (int d = 0; d < Dim; ++d) {
+            offset_[d] = offset[static_cast<std::size_t>(d)];
+            window_[d] = window[static_cast<std::size_t>(d)];
+        }
+        cellCount_ = count;
         cellStart_.assign(static_cast<std::size_t>(cellCount_) + 1, 0);
     }
 
@@ -309,14 +321,20 @@ public:
 
 private:
     // split_: the first cell of each thread's range and the end, from the particles per cell of the
-    // last build (cellStart_ still holds its starts): about n / threads particles each. The first
-    // build has no counts yet and gives every cell to one thread. The ranges change only the speed.
+    // last build (cellStart_ still holds its starts): about n / threads particles each. A build
+    // with no counts before it (the first, or the first in a new window) splits the cells evenly.
+    // The ranges change only the speed.
     void splitCells(std::size_t n)
     {
         const std::size_t threads = n < 4096 ? 1 : static_cast<std::size_t>(omp_get_max_threads());
         split_.assign(threads + 1, 0);
         split_[threads] = static_cast<std::uint32_t>(cellCount_);
         const std::size_t previous = cellStart_[static_cast<std::size_t>(cellCount_)];
+        if (previous == 0) {
+            for (std::size_t t = 1; t < threads; ++t)
+                split_[t] = static_cast<std::uint32_t>(static_cast<std::size_t>(cellCount_) * t / threads);
+            return;
+        }
         for (std::size_t t = 1; t < threads; ++t) {
             const std::uint32_t wanted = static_cast<std::uint32_t>(previous * t / threads);
             const auto first = std::lower_bound(cellStart_.begin(), cellStart_.end() - 1, wanted);

@@ -274,6 +274,30 @@ TEST(CellList, SameOrderOnOneTwoAndThreeThreads)
         });
 }
 
+// A window's builds share the cells among the threads too: evenly after the window changed (no
+// counts yet), by the last build's counts while it stays. Every way gives the serial order.
+TEST(CellList, WindowedBuildsSameOrderOnOneTwoAndThreeThreads)
+{
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<double> coordinate(0.0, 1.0);
+    std::vector<Vector<2>> x(6000);
+    for (auto& p : x) p = Vector<2>(0.5 * coordinate(rng), coordinate(rng)); // the left half
+    using Corner = std::array<std::int64_t, 2>;
+    const std::pair<Corner, Corner> narrow{{0, 0}, {40, 76}}, wide{{0, 0}, {45, 76}};
+    std::vector<std::vector<std::uint32_t>> orders;
+    for (const int threads : {1, 2, 3})
+        withThreads(threads, [&] {
+            CellList<2> cells(Vector<2>::Zero(), Vector<2>::Ones(), 0.026, {}, 2);
+            for (const auto& [lo, hi] : {narrow, narrow, wide, wide}) {
+                cells.setWindow(lo, hi);
+                ASSERT_FALSE(cells.build(x));
+                orders.push_back(cells.sortedIndices());
+            }
+        });
+    ASSERT_EQ(orders.size(), 12u);
+    for (std::size_t k = 1; k < orders.size(); ++k) EXPECT_EQ(orders[k], orders[0]) << "build " << k;
+}
+
 // A process of a domain decomposition lists a window of the global grid holding its particles
 // and their ghosts (every particle within the radius and more of its own): the neighbours of
 // each of its own particles come in the serial list's order, by id, whatever the indices.
