@@ -45,16 +45,7 @@ public:
     template <int Dim>
     void apply(ParticleSet<Dim>& p) const
     {
-        apply(p.position);
-        apply(p.velocity);
-        apply(p.normal);
-        apply(p.mass);
-        apply(p.density);
-        apply(p.pressure);
-        apply(p.temperature);
-        apply(p.transportCorrection);
-        apply(p.id);
-        apply(p.region);
+        forEachField(p, [&](auto& field) { apply(field); });
         p.fluidCount -= removed_;
     }
 

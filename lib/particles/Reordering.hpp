@@ -50,16 +50,7 @@ public:
 
     void apply(ParticleSet<Dim>& p)
     {
-        permute(p.position);
-        permute(p.velocity);
-        permute(p.normal);
-        permute(p.mass);
-        permute(p.density);
-        permute(p.pressure);
-        if (!p.temperature.empty()) permute(p.temperature);
-        if (!p.transportCorrection.empty()) permute(p.transportCorrection);
-        permute(p.id);
-        permute(p.region);
+        forEachField(p, [&](auto& field) { permute(field); });
     }
 
     // Puts values[order()[k]] at place k for the fluid (the walls keep their places). One
@@ -68,6 +59,7 @@ public:
     template <class T>
     void permute(std::vector<T>& values)
     {
+        if (values.empty()) return; // a field the run does not carry
         using Scalar = typename ScalarsOf<T>::type;
         constexpr std::size_t count = ScalarsOf<T>::count;
         const std::size_t n = fluidCount_;
