@@ -1,12 +1,14 @@
 #pragma once
 // Particle sets the pair-loop tests start from: a square lattice, a random cloud, a jittered
-// lattice and wall layers beside it.
+// lattice, wall layers beside it, and a strip of fluid over a flat lattice wall.
+#include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 #include "sph/EquationOfState.hpp"
 
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <stdexcept>
 
 namespace marea::particleSets {
 
@@ -143,5 +145,50 @@ std::size_t nearest(const ParticleSet<Dim>& p, const Vector<Dim>& point)
         if ((p.position[i] - point).norm() < (p.position[best] - point).norm()) best = i;
     return best;
 }
+
+// A strip of fluid over a flat lattice wall, periodic along x so that every column is alike:
+// columns x fluidRows fluid particles at ((a + 1/2) dx, (b + 1/2) dx) above the wall surface
+// y = 0, then wallRows wall rows at y = -(k - 1/2) dx, as genParticles places them, normals
+// (0 1); column by column, the fluid's from the wall up, the walls' from the wall down. Water
+// at rest: density 1000, mass 1000 dx^2, no velocity, no pressure; h = 1.333 dx.
+struct WallStrip {
+    double dx = 0.01;
+    int columns = 16;
+    int fluidRows = 8;
+    int wallRows = 3;
+
+    ParticleSet<2> particles() const
+    {
+        ParticleSet<2> p;
+        auto add = [&](double x, double y) {
+            p.position.emplace_back(x, y);
+            p.velocity.push_back(Vector<2>::Zero());
+            p.normal.push_back(Vector<2>::Zero());
+            p.mass.push_back(1000.0 * dx * dx);
+            p.density.push_back(1000.0);
+            p.pressure.push_back(0.0);
+            p.id.push_back(static_cast<std::int64_t>(p.id.size()));
+            p.region.push_back(0);
+        };
+        for (int a = 0; a < columns; ++a)
+            for (int b = 0; b < fluidRows; ++b) add((a + 0.5) * dx, (b + 0.5) * dx);
+        p.fluidCount = p.size();
+        for (int a = 0; a < columns; ++a)
+            for (int k = 1; k <= wallRows; ++k) add((a + 0.5) * dx, -(k - 0.5) * dx);
+        for (std::size_t i = p.fluidCount; i < p.size(); ++i) p.normal[i] = Vector<2>(0.0, 1.0);
+        p.dx = dx;
+        p.h = 1.333 * dx;
+        return p;
+    }
+
+    // The neighbour search of the strip's particles, radius 2h.
+    CellList<2> cells(const ParticleSet<2>& p) const
+    {
+        CellList<2> list(Vector<2>(0.0, -wallRows * dx), Vector<2>(columns * dx, fluidRows * dx), 2 * p.h,
+                         {true, false});
+        if (list.build(p.position)) throw std::logic_error("WallStrip: a particle outside its own grid");
+        return list;
+    }
+};
 
 } // namespace marea::particleSets

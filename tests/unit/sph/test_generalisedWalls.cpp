@@ -3,6 +3,7 @@
 // mirrored), and what that does to a fluid sliding along it: no shear from a slip wall, the drag
 // of a no-slip one; the wall pressure does not depend on the choice.
 #include "PairLoopTesting.hpp"
+#include "ParticleSets.hpp"
 #include "neighbours/CellList.hpp"
 #include "sph/EquationOfState.hpp"
 #include "sph/KernelRegistry.hpp"
@@ -24,33 +25,17 @@ constexpr int wallRows = 3;  // lattice wall rows at y = -(k - 1/2) dx, normals 
 // Fluid at velocity u over a lattice wall moving at w, pressure hydrostatic-free (uniform p0).
 ParticleSet<2> fluidOverWall(const Vector<2>& u, const Vector<2>& w, double p0)
 {
-    ParticleSet<2> p;
-    auto add = [&](double x, double y, const Vector<2>& v) {
-        p.position.emplace_back(x, y);
-        p.velocity.push_back(v);
-        p.normal.push_back(Vector<2>::Zero());
-        p.mass.push_back(1000.0 * dx * dx);
-        p.density.push_back(1000.0);
-        p.pressure.push_back(p0);
-        p.id.push_back(static_cast<std::int64_t>(p.id.size()));
-        p.region.push_back(0);
-    };
-    for (int a = 0; a < columns; ++a)
-        for (int b = 0; b < fluidRows; ++b) add((a + 0.5) * dx, (b + 0.5) * dx, u);
-    p.fluidCount = p.size();
-    for (int a = 0; a < columns; ++a)
-        for (int k = 1; k <= wallRows; ++k) add((a + 0.5) * dx, -(k - 0.5) * dx, w);
-    for (std::size_t i = p.fluidCount; i < p.size(); ++i) p.normal[i] = Vector<2>(0.0, 1.0);
-    p.dx = dx;
-    p.h = 1.333 * dx;
+    ParticleSet<2> p = particleSets::WallStrip{dx, columns, fluidRows, wallRows}.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.velocity[i] = p.isFluid(i) ? u : w;
+        p.pressure[i] = p0;
+    }
     return p;
 }
 
 CellList<2> cellsOf(const ParticleSet<2>& p)
 {
-    CellList<2> cells(Vector<2>(0.0, -wallRows * dx), Vector<2>(columns * dx, fluidRows * dx), 2 * p.h, {true, false});
-    EXPECT_FALSE(cells.build(p.position));
-    return cells;
+    return particleSets::WallStrip{dx, columns, fluidRows, wallRows}.cells(p);
 }
 
 // The wall fields after the wall model's update (pressures written into p).

@@ -3,6 +3,7 @@
 // temperature on the wall surface, a fluid at the wall temperature leaves the wall at it,
 // and the conduction sum sees the mirrored value, not the prescribed one.
 #include "PairLoopTesting.hpp"
+#include "ParticleSets.hpp"
 #include "neighbours/CellList.hpp"
 #include "sph/FluidRates.hpp"
 #include "sph/KernelRegistry.hpp"
@@ -26,34 +27,15 @@ constexpr double Tw = 60.0;
 template <class Profile>
 ParticleSet<2> fluidOverWall(Profile T)
 {
-    ParticleSet<2> p;
-    auto add = [&](double x, double y, double temperature) {
-        p.position.emplace_back(x, y);
-        p.velocity.push_back(Vector<2>::Zero());
-        p.normal.push_back(Vector<2>::Zero());
-        p.mass.push_back(1000.0 * dx * dx);
-        p.density.push_back(1000.0);
-        p.pressure.push_back(0.0);
-        p.temperature.push_back(temperature);
-        p.id.push_back(static_cast<std::int64_t>(p.id.size()));
-        p.region.push_back(0);
-    };
-    for (int a = 0; a < columns; ++a)
-        for (int b = 0; b < fluidRows; ++b) add((a + 0.5) * dx, (b + 0.5) * dx, T((b + 0.5) * dx));
-    p.fluidCount = p.size();
-    for (int a = 0; a < columns; ++a)
-        for (int k = 1; k <= wallRows; ++k) add((a + 0.5) * dx, -(k - 0.5) * dx, Tw);
-    for (std::size_t i = p.fluidCount; i < p.size(); ++i) p.normal[i] = Vector<2>(0.0, 1.0);
-    p.dx = dx;
-    p.h = 1.333 * dx;
+    ParticleSet<2> p = particleSets::WallStrip{dx, columns, fluidRows, wallRows}.particles();
+    p.temperature.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) p.temperature[i] = p.isFluid(i) ? T(p.position[i].y()) : Tw;
     return p;
 }
 
 CellList<2> cellsOf(const ParticleSet<2>& p)
 {
-    CellList<2> cells(Vector<2>(0.0, -wallRows * dx), Vector<2>(columns * dx, fluidRows * dx), 2 * p.h, {true, false});
-    EXPECT_FALSE(cells.build(p.position));
-    return cells;
+    return particleSets::WallStrip{dx, columns, fluidRows, wallRows}.cells(p);
 }
 
 // The Shepard interpolation at x of the temperatures the conduction sum sees.
