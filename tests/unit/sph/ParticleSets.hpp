@@ -12,22 +12,26 @@
 
 namespace marea::particleSets {
 
+// A particle of water at rest (rho0 = 1000, zero pressure) at (x, y), of mass 1000 dx^2.
+inline void addWater(ParticleSet<2>& p, double x, double y, double dx, const Vector<2>& velocity)
+{
+    p.position.emplace_back(x, y);
+    p.velocity.push_back(velocity);
+    p.normal.push_back(Vector<2>::Zero());
+    p.mass.push_back(1000.0 * dx * dx);
+    p.density.push_back(1000.0);
+    p.pressure.push_back(0.0);
+    p.id.push_back(static_cast<std::int64_t>(p.id.size()));
+    p.region.push_back(0);
+}
+
 // A square lattice of nx x ny particles of spacing dx, cell centres from the origin, at
 // rho0 = 1000 and zero pressure.
 inline ParticleSet<2> lattice(int nx, int ny, double dx, const Vector<2>& velocity)
 {
     ParticleSet<2> p;
     for (int a = 0; a < nx; ++a)
-        for (int b = 0; b < ny; ++b) {
-            p.position.emplace_back((a + 0.5) * dx, (b + 0.5) * dx);
-            p.velocity.push_back(velocity);
-            p.normal.push_back(Vector<2>::Zero());
-            p.mass.push_back(1000.0 * dx * dx);
-            p.density.push_back(1000.0);
-            p.pressure.push_back(0.0);
-            p.id.push_back(static_cast<std::int64_t>(p.id.size()));
-            p.region.push_back(0);
-        }
+        for (int b = 0; b < ny; ++b) addWater(p, (a + 0.5) * dx, (b + 0.5) * dx, dx, velocity);
     p.fluidCount = p.size();
     p.dx = dx;
     p.h = 1.333 * dx;
@@ -159,25 +163,12 @@ struct WallStrip {
 
     ParticleSet<2> particles() const
     {
-        ParticleSet<2> p;
-        auto add = [&](double x, double y) {
-            p.position.emplace_back(x, y);
-            p.velocity.push_back(Vector<2>::Zero());
-            p.normal.push_back(Vector<2>::Zero());
-            p.mass.push_back(1000.0 * dx * dx);
-            p.density.push_back(1000.0);
-            p.pressure.push_back(0.0);
-            p.id.push_back(static_cast<std::int64_t>(p.id.size()));
-            p.region.push_back(0);
-        };
+        ParticleSet<2> p = lattice(columns, fluidRows, dx, Vector<2>::Zero());
         for (int a = 0; a < columns; ++a)
-            for (int b = 0; b < fluidRows; ++b) add((a + 0.5) * dx, (b + 0.5) * dx);
-        p.fluidCount = p.size();
-        for (int a = 0; a < columns; ++a)
-            for (int k = 1; k <= wallRows; ++k) add((a + 0.5) * dx, -(k - 0.5) * dx);
-        for (std::size_t i = p.fluidCount; i < p.size(); ++i) p.normal[i] = Vector<2>(0.0, 1.0);
-        p.dx = dx;
-        p.h = 1.333 * dx;
+            for (int k = 1; k <= wallRows; ++k) {
+                addWater(p, (a + 0.5) * dx, -(k - 0.5) * dx, dx, Vector<2>::Zero());
+                p.normal.back() = Vector<2>(0.0, 1.0);
+            }
         return p;
     }
 
