@@ -7,7 +7,8 @@ half a wavelength (0.5 L = 4.6 d) from the paddle. Checks:
   - the wave height at 0.5 L within 10% of Biesel's linear wave-maker theory (the tutorial's
     plotWaveFlume.py measures it): measured -7.6% with the tutorial's laminar + SPS viscosity
     (-12.1% with the modern preset's artificial alpha = 0.01, which also takes another 7% of
-    the height per half wavelength; the issue's target, 5% at 2 L, is not reached: README.md).
+    the height per half wavelength). The tutorial itself (H/dx = 3, 6 m) measures -7.9%, -11.2%
+    and -13.8% at 0.5, 1 and 2 L: the issue's target, 5% at 2 L, is not reached (README.md).
 """
 import math
 import os
