@@ -112,7 +112,8 @@ public:
     std::string describeDecomposition();
     // How often the balance (system/decomposeParDict) split the case again during this run.
     long long resplits() const { return resplits_; }
-    // How often the particles moved between processes and the ghosts were chosen again.
+    // How often the particles moved between processes and the ghosts were chosen again (at a step's start, or after a
+    // drop).
     long long redistributions() const { return redistributions_; }
     const PhaseSeconds& phases() const { return phases_; }
 

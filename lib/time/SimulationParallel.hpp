@@ -160,7 +160,6 @@ bool Simulation<Dim>::redistributionDue() const
 template <int Dim>
 void Simulation<Dim>::redistribute()
 {
-    ++redistributions_;
     stripGhosts();
     auto& p = particles_;
     if (balanceEvery_ > 0 && step_ > 0 && step_ % balanceEvery_ == 0) {
@@ -188,6 +187,7 @@ void Simulation<Dim>::stripGhosts()
 template <int Dim>
 void Simulation<Dim>::migrateAndChooseGhosts()
 {
+    ++redistributions_; // at a step's start, or after a drop
     auto& p = particles_;
     std::vector<int> destination(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) destination[i] = ownerOf(boxes_, p.position[i].data(), Dim);

@@ -53,9 +53,14 @@ def run_steps(tutorial, name, dt, resize, threads, reorder_every):
             "-set", f"controlDict/writeInterval={STEPS}", "-set", f"controlDict/reorderEvery={reorder_every}")
     finally:
         os.environ["OMP_NUM_THREADS"] = "1"
+    return last_state(case, name, STEPS)
+
+
+def last_state(case, name, steps):
+    """The last written state, every array sorted by particle id."""
     last = time_directories(case)[-1]
     state = read_state(f"{case}/{last}/state.h5")
-    check(int(state["step"]) == STEPS, f"{name}: {STEPS} steps to t = {last}")
+    check(int(state["step"]) == steps, f"{name}: {steps} steps to t = {last}")
     order = np.argsort(state["id"], kind="stable")
     return {key: (value[order] if isinstance(value, np.ndarray) and value.ndim >= 1 and len(value) == len(order)
                   else value)

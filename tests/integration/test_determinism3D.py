@@ -13,9 +13,8 @@ import os
 import subprocess
 import sys
 
-import numpy as np
-from mareaCase import check, check_each, coarsen, prepare, read_state, run, time_directories
-from test_determinism import compare
+from mareaCase import check_each, coarsen, prepare, run
+from test_determinism import compare, last_state
 
 STEPS = 200  # as test_determinism.py: reordering changes no sum until particles change cells
 
@@ -34,17 +33,6 @@ def settings(dt, steps):
             "-set", f"controlDict/endTime={steps * dt!r}", "-set", "controlDict/writeControl=timeStep",
             "-set", f"controlDict/writeInterval={steps}", "-set", "controlDict/particlesLeavingDomain=stop",
             "-set", "controlDict/functions={}"]
-
-
-def last_state(case, name, steps):
-    """The last written state, every array sorted by particle id."""
-    last = time_directories(case)[-1]
-    state = read_state(f"{case}/{last}/state.h5")
-    check(int(state["step"]) == steps, f"{name}: {steps} steps to t = {last}")
-    order = np.argsort(state["id"], kind="stable")
-    return {key: (value[order] if isinstance(value, np.ndarray) and value.ndim >= 1 and len(value) == len(order)
-                  else value)
-            for key, value in state.items()}
 
 
 def run_steps(source, name, dt, change, threads, reorder_every=20, processes=1, steps=STEPS):
