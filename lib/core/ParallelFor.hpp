@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 
 namespace marea {
 
@@ -42,23 +43,33 @@ double parallelMax(IndexRange range, F&& f)
     return largest;
 }
 
-// The largest f(begin, end) over blocks [begin, end) of range (0 when empty): for loops that work a
-// block at a time (the pair loop's instruction-set variants). Guided: each thread takes long runs
-// of consecutive blocks first, then shorter ones to even out the end, so that each core streams
-// through its own part of the particles' data; blocks handed out one at a time alternate between
-// the threads and each core reads nearly all of it (2D dam break, 100k, 2 threads: 5.0 M
-// particle-steps/s against 4.5 M, docs/performance.md).
+// What a loop that works a block at a time reports: the largest of a value over its blocks, and a
+// count summed over them (both exact, so the same for any thread count).
+struct BlockSummary {
+    double largest = 0.0;
+    std::uint64_t count = 0;
+};
+
+// The largest and the summed count of f(begin, end) over blocks [begin, end) of range (zeros when
+// empty): for loops that work a block at a time (the pair loop's instruction-set variants). Guided:
+// each thread takes long runs of consecutive blocks first, then shorter ones to even out the end,
+// so that each core streams through its own part of the particles' data; blocks handed out one at
+// a time alternate between the threads and each core reads nearly all of it (2D dam break, 100k, 2
+// threads: 5.0 M particle-steps/s against 4.5 M, docs/performance.md).
 template <class F>
-double parallelMaxOverBlocks(IndexRange range, std::size_t block, F&& f)
+BlockSummary parallelSummaryOverBlocks(IndexRange range, std::size_t block, F&& f)
 {
     const std::ptrdiff_t blocks = static_cast<std::ptrdiff_t>((range.size() + block - 1) / block);
     double largest = 0.0;
-#pragma omp parallel for schedule(guided) reduction(max : largest)
+    std::uint64_t count = 0;
+#pragma omp parallel for schedule(guided) reduction(max : largest) reduction(+ : count)
     for (std::ptrdiff_t b = 0; b < blocks; ++b) {
         const std::size_t begin = range.begin + static_cast<std::size_t>(b) * block;
-        largest = std::max(largest, f(begin, std::min(begin + block, range.end)));
+        const BlockSummary s = f(begin, std::min(begin + block, range.end));
+        largest = std::max(largest, s.largest);
+        count += s.count;
     }
-    return largest;
+    return {largest, count};
 }
 
 } // namespace marea

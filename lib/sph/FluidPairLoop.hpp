@@ -6,6 +6,7 @@
 // and folds over the terms of sph/PairTermList.hpp in their order (sph/terms/PairTerm.hpp). The
 // instruction-set variants of sph/PairLoopTargets.hpp each inline it whole.
 #include "core/Pack.hpp"
+#include "core/ParallelFor.hpp"
 #include "neighbours/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 #include "sph/NeighbourFields.hpp"
@@ -54,12 +55,16 @@ public:
         });
     }
 
-    // Fluid particles [begin, end); returns their largest |a|.
-    double ratesOf(std::size_t begin, std::size_t end) const
+    // Fluid particles [begin, end); returns their largest |a| and their neighbours within the
+    // support, walls included (the pairs evaluated, for the log's rate).
+    BlockSummary ratesOf(std::size_t begin, std::size_t end) const
     {
-        double largest = 0.0;
-        for (std::size_t i = begin; i < end; ++i) largest = std::max(largest, rateOf(i));
-        return largest;
+        BlockSummary block;
+        for (std::size_t i = begin; i < end; ++i) {
+            const double a = rateOf(i, block.count);
+            block.largest = std::max(block.largest, a);
+        }
+        return block;
     }
 
 private:
@@ -111,7 +116,8 @@ private:
         return LoopTerm<k>::alwaysOn || (visit.active >> k & 1u);
     }
 
-    double rateOf(std::size_t i) const
+    // Adds i's neighbours to pairs; returns |a|.
+    double rateOf(std::size_t i, std::uint64_t& pairs) const
     {
         const ParticleSet<Dim>& p = p_;
         const NeighbourFields<Dim>& nb = nb_;
@@ -136,6 +142,7 @@ private:
         std::uint32_t firstPack = 0, packs = 0;
         do {
             packs = gatherNeighbours(visit.own, columns, firstPack, buffer);
+            pairs += buffer.count;
             evaluate(visit, columns, buffer);
             firstPack += packsPerPass;
         } while (packs > firstPack);

@@ -60,8 +60,10 @@ void computeRates(const ParticleSet<Dim>& p, const CellList<Dim>& cells, const C
         if (!on) return;
         ++viscositiesOn;
         const detail::FluidPairLoop<Dim, Kernel, Viscosity> loop(p, cells, kernel, terms, walls, out);
-        out.maxAcceleration = parallelMaxOverBlocks(
+        const BlockSummary summary = parallelSummaryOverBlocks(
             p.fluid(), 128, [&](std::size_t begin, std::size_t end) { return ratesOfBlock(isa, loop, begin, end); });
+        out.maxAcceleration = summary.largest;
+        out.fluidPairs = summary.count;
     });
     if (viscositiesOn != 1) throw std::logic_error("computeRates: more than one viscosity model is on");
 

@@ -6,36 +6,38 @@
 // build (no fused multiply-add), and the loop works on four lanes everywhere, so every variant
 // gives the same result bit for bit (tests/unit/sph/test_pairLoopTargets.cpp).
 #include "core/InstructionSet.hpp"
+#include "core/ParallelFor.hpp"
 
 #include <cstddef>
 
 namespace marea {
 
 template <class Loop>
-[[gnu::flatten]] double ratesOfBlockBaseline(const Loop& loop, std::size_t begin, std::size_t end)
+[[gnu::flatten]] BlockSummary ratesOfBlockBaseline(const Loop& loop, std::size_t begin, std::size_t end)
 {
     return loop.ratesOf(begin, end);
 }
 
 #if defined(__x86_64__)
 template <class Loop>
-[[gnu::target("arch=x86-64-v3"), gnu::flatten]] double ratesOfBlockAvx2(const Loop& loop, std::size_t begin,
-                                                                        std::size_t end)
+[[gnu::target("arch=x86-64-v3"), gnu::flatten]] BlockSummary ratesOfBlockAvx2(const Loop& loop, std::size_t begin,
+                                                                              std::size_t end)
 {
     return loop.ratesOf(begin, end);
 }
 
 template <class Loop>
-[[gnu::target("arch=x86-64-v4"), gnu::flatten]] double ratesOfBlockAvx512(const Loop& loop, std::size_t begin,
-                                                                          std::size_t end)
+[[gnu::target("arch=x86-64-v4"), gnu::flatten]] BlockSummary ratesOfBlockAvx512(const Loop& loop, std::size_t begin,
+                                                                                std::size_t end)
 {
     return loop.ratesOf(begin, end);
 }
 #endif
 
-// Fluid particles [begin, end) of loop (a detail::FluidPairLoop) with the variant for isa.
+// Fluid particles [begin, end) of loop (a detail::FluidPairLoop) with the variant for isa: their
+// largest |a| and their pairs.
 template <class Loop>
-double ratesOfBlock(InstructionSet isa, const Loop& loop, std::size_t begin, std::size_t end)
+BlockSummary ratesOfBlock(InstructionSet isa, const Loop& loop, std::size_t begin, std::size_t end)
 {
 #if defined(__x86_64__)
     switch (isa) {

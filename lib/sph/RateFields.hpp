@@ -3,6 +3,7 @@
 #include "core/Vector.hpp"
 #include "sph/NeighbourFields.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace marea {
@@ -17,6 +18,7 @@ struct RateFields {
     // 2013, eq. 13), fluid only; empty without it.
     std::vector<Vector<Dim>> backgroundAcceleration;
     double maxAcceleration = 0.0;    // over fluid particles, for the force criterion
+    std::uint64_t fluidPairs = 0;    // neighbours within the support of the fluid particles, walls included
     NeighbourFields<Dim> neighbours; // scratch of the pair loop: the neighbours' fields in cell order
 
     void resize(std::size_t n)

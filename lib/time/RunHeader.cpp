@@ -51,17 +51,21 @@ void printGravity(std::ostream& log, const CaseSetup& setup, const ParticleSet<D
 
 template <int Dim>
 void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet<Dim>& particles,
-                    const std::string& commandLine, const std::vector<std::pair<std::string, std::string>>& formulation)
+                    const std::string& commandLine, const std::vector<std::pair<std::string, std::string>>& formulation,
+                    bool followingFreeCores)
 {
     const auto& p = particles;
     if (!commandLine.empty()) fmt::print(log, "Exec        : {}\n", commandLine);
     fmt::print(log, "Case        : {}\n", std::filesystem::absolute(setup.caseDir).lexically_normal().string());
     const char* spin = std::getenv("GOMP_SPINCOUNT");
     const char* policy = std::getenv("OMP_WAIT_POLICY");
-    fmt::print(log, "Threads     : {}{}\n", omp_get_max_threads(),
-               policy ? fmt::format(", OMP_WAIT_POLICY={}", policy)
-               : spin ? fmt::format(", waiting GOMP_SPINCOUNT={}", spin)
-                      : std::string());
+    const int threads = omp_get_max_threads();
+    fmt::print(
+        log, "Threads     : {}{}{}\n", threads,
+        followingFreeCores && threads > 1 ? ", fewer while other processes keep cores busy (-fixedThreads: never)" : "",
+        policy ? fmt::format(", OMP_WAIT_POLICY={}", policy)
+        : spin ? fmt::format(", waiting GOMP_SPINCOUNT={}", spin)
+               : std::string());
     fmt::print(log, "Pair loop   : {}\n", describe(pairLoopInstructionSet()));
     fmt::print(log, "Particles   : {} fluid, {} wall ({} in all), {}D\n", p.fluidCount, p.wallCount(), p.size(), Dim);
     fmt::print(log, "Spacing     : dx = {:.6g} m, h = {:.6g} m\n", p.dx, p.h);
@@ -84,8 +88,8 @@ void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet
 
 using FormulationLines = std::vector<std::pair<std::string, std::string>>;
 template void printRunHeader<2>(std::ostream&, const CaseSetup&, const ParticleSet<2>&, const std::string&,
-                                const FormulationLines&);
+                                const FormulationLines&, bool);
 template void printRunHeader<3>(std::ostream&, const CaseSetup&, const ParticleSet<3>&, const std::string&,
-                                const FormulationLines&);
+                                const FormulationLines&, bool);
 
 } // namespace marea

@@ -12,10 +12,11 @@
 namespace marea {
 
 // commandLine: the Exec line; formulation: one (label, description) line per choice of the
-// formulation (Formulation::describe).
+// formulation (Formulation::describe); followingFreeCores: the thread count follows the free cores
+// (core/ThreadFollower.hpp).
 template <int Dim>
 void printRunHeader(std::ostream& log, const CaseSetup& setup, const ParticleSet<Dim>& particles,
-                    const std::string& commandLine,
-                    const std::vector<std::pair<std::string, std::string>>& formulation);
+                    const std::string& commandLine, const std::vector<std::pair<std::string, std::string>>& formulation,
+                    bool followingFreeCores);
 
 } // namespace marea

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -57,7 +58,9 @@ RunTime<Dim>::RunTime(const CaseSetup& setup, Simulation<Dim>& simulation, const
                           : buildFunctionObjects<Dim>(setup.control.functions, on);
     auto formulation = simulation_.formulation().describe();
     formulation.emplace_back("Integrator", simulation_.integrator().describe());
-    printRunHeader(log_, setup_, simulation_.allParticles(), start_.commandLine, formulation);
+    if (start.followFreeCores) threads_.emplace(omp_get_max_threads());
+    printRunHeader(log_, setup_, simulation_.allParticles(), start_.commandLine, formulation,
+                   threads_ && threads_->following());
     if (const std::string processes = simulation_.describeDecomposition(); !processes.empty())
         fmt::print(log_, "{}\n", processes);
     if (control_.dropLeavingParticles) {
@@ -150,6 +153,7 @@ void RunTime<Dim>::step()
     executeFunctions();
     const double clock = clockSeconds();
     functionSeconds_ += clock - functionsStart;
+    followFreeCores(clock);
     const Communicator& processes = simulation_.communicator();
     // Decided alike on every process (a clockTime write, a signal, a changed controlDict).
     const bool writeNow = processes.any(schedule_->due(simulation_.time(), simulation_.step(), clock));
@@ -293,12 +297,41 @@ RunSummary RunTime<Dim>::end()
         fmt::print(log_, "Dropped {} fluid particles that left the domain\n", simulation_.droppedTotal());
     fmt::print(log_, "{}", simulation_.decompositionSummary(summary.steps));
     printTimeShares(summary);
+    if (stepsOnThreads_.size() > 1) {
+        std::vector<std::string> shares;
+        for (auto it = stepsOnThreads_.rbegin(); it != stepsOnThreads_.rend(); ++it)
+            shares.push_back(fmt::format("{} on {}", it->second, it->first));
+        fmt::print(log_, "Steps by threads: {} (fewer while other processes held cores)\n", fmt::join(shares, ", "));
+    }
     fmt::print(log_, "{}", simulation_.callSeconds(startCallSeconds_));
     const auto& p = simulation_.particles();
     const std::size_t ownedParticles = simulation_.communicator().sum(p.fluid().size() + p.walls().size());
-    fmt::print(log_, "{} steps, {:.3g} particle-steps/s\n\nEnd\n", summary.steps,
-               static_cast<double>(summary.steps) * static_cast<double>(ownedParticles) / std::max(wall, 1e-9));
+    // The pairs of the whole run (its first rates included) over its clock time, like the
+    // particle-steps: what a formulation costs per pair, comparable between cases.
+    const PairCount& own = simulation_.pairCount();
+    const Communicator& processes = simulation_.communicator();
+    const double pairs = static_cast<double>(processes.sum(static_cast<std::size_t>(own.pairs)));
+    const double visits = static_cast<double>(processes.sum(static_cast<std::size_t>(own.fluidVisits)));
+    const double seconds = std::max(wall, 1e-9);
+    fmt::print(log_,
+               "{} steps, {:.3g} particle-steps/s, {:.3g} pairs/s ({:.1f} neighbours per fluid particle)\n\nEnd\n",
+               summary.steps, static_cast<double>(summary.steps) * static_cast<double>(ownedParticles) / seconds,
+               pairs / seconds, visits > 0.0 ? pairs / visits : 0.0);
     return summary;
+}
+
+// Counts the step on its thread count, and between steps takes the count the free cores allow
+// (ThreadFollower), with a line in the log when it changes (the master's: each process follows the
+// cores it sees).
+template <int Dim>
+void RunTime<Dim>::followFreeCores(double clock)
+{
+    ++stepsOnThreads_[omp_get_max_threads()];
+    if (!threads_) return;
+    const auto change = threads_->update(clock);
+    if (!change) return;
+    fmt::print(log_, "Threads     : {} from time {:.6g} (step {}): other processes keep {:.2f} of the {} cores busy\n",
+               change->threads, simulation_.time(), simulation_.step(), change->othersBusy, change->cores);
 }
 
 // Where the clock time of the run went: the set-up before the loop (reading the case, the first

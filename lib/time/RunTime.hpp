@@ -9,6 +9,7 @@
 //     while (runTime.loop()) runTime.step();
 //     runTime.end();
 #include "case/CaseSetup.hpp"
+#include "core/ThreadFollower.hpp"
 #include "formats/TimeDirectoryWriter.hpp"
 #include "functionObjects/DatFile.hpp"
 #include "functionObjects/FunctionObject.hpp"
@@ -20,6 +21,7 @@
 #include <chrono>
 #include <cstdint>
 #include <iosfwd>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,6 +35,7 @@ struct RunStart {
     long long writeIndex = -1;              // the write schedule's index kept in state.h5; -1: none
     std::uint64_t particlesFingerprint = 0; // of the constant/particles.h5 the run started from
     std::string commandLine;                // for the log's Exec line
+    bool followFreeCores = false;           // fewer threads while other processes hold cores (core/ThreadFollower.hpp)
 };
 
 template <int Dim>
@@ -68,6 +71,7 @@ private:
     void reportDropped();
     void printTimeShares(const RunSummary& summary) const;
     void warnFixedStep();
+    void followFreeCores(double clock);
     double clockSeconds() const;
 
     const CaseSetup& setup_;
@@ -87,10 +91,12 @@ private:
     long long firstStep_ = 0;
     double lastReport_ = -1.0;
     // Where the clock time went, for the summary at the end (besides Simulation::phases()).
-    double startSeconds_ = 0.0;     // from construction to the first step: header, first rates, initial state
-    PhaseSeconds startPhases_;      // the simulation's phases by then
-    double startCallSeconds_ = 0.0; // this process's seconds in MPI calls by then
-    double functionSeconds_ = 0.0;  // function objects during the steps
+    double startSeconds_ = 0.0;               // from construction to the first step: header, first rates, initial state
+    PhaseSeconds startPhases_;                // the simulation's phases by then
+    double startCallSeconds_ = 0.0;           // this process's seconds in MPI calls by then
+    double functionSeconds_ = 0.0;            // function objects during the steps
+    std::optional<ThreadFollower> threads_;   // with RunStart::followFreeCores
+    std::map<int, long long> stepsOnThreads_; // steps by the thread count they ran on
 
     const char* criterion_ = "deltaT";
     const char* stopReason_ = nullptr;

@@ -297,6 +297,8 @@ void Simulation<Dim>::evaluateRates(RateFields<Dim>& rates)
     std::visit(
         [&](const auto& kernel) { computeRates(particles_, cells_, fluidCells(), kernel, f.terms, walls_, rates); },
         f.kernel);
+    pairCount_.pairs += rates.fluidPairs;
+    pairCount_.fluidVisits += particles_.fluid().size();
 }
 
 template <int Dim>

@@ -17,6 +17,7 @@
 #include "time/WallMotion.hpp"
 
 #include <chrono>
+#include <cstdint>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -33,6 +34,14 @@ struct PhaseSeconds {
     double neighbourSearch = 0.0; // cell list build
     double pairLoops = 0.0;       // rates, wall model, density filter
     double output = 0.0;          // time directories
+};
+
+// The pairs the pair loop evaluated on this process: each owned fluid particle with its neighbours
+// within the support (walls included), summed over the rate evaluations, and the owned fluid
+// particles visited, so that pairs / fluidVisits is the mean neighbour count.
+struct PairCount {
+    std::uint64_t pairs = 0;
+    std::uint64_t fluidVisits = 0;
 };
 
 struct RunSummary {
@@ -116,6 +125,7 @@ public:
     // master and over the processes, for the log (empty in a serial run). Collective.
     std::string callSeconds(double since) const { return domain_.callSeconds(since); }
     const PhaseSeconds& phases() const { return phases_; }
+    const PairCount& pairCount() const { return pairCount_; }
 
     // Writes the current state as the time directory `timeName`.
     void writeState(TimeDirectoryWriter& writer, const std::string& timeName, const StateRecord& record);
@@ -173,6 +183,7 @@ private:
     int reorderEvery_;
     long long lastReorder_ = 0; // the step of the last reordering (the first run of steps counts from 0)
     PhaseSeconds phases_;
+    PairCount pairCount_;
     Reordering<Dim> reordering_;
     std::vector<double> scratch_;
     ShiftScratch<Dim> shifts_; // particle shifting's, per fluid particle

@@ -220,7 +220,7 @@ out = run("checkCase", case)
 check("the rate of " in out and "steps of the case timed here on 1 thread" in out,
       "without a log.wcsph, the rate is timed on the case's own steps")
 log = run("wcsph", case)  # run() keeps it as log.wcsph
-steps, rate = re.search(r"^(\d+) steps, (\S+) particle-steps/s$", log, re.M).groups()
+steps, rate = re.search(r"^(\d+) steps, (\S+) particle-steps/s, ", log, re.M).groups()
 out = run("checkCase", case, "-set", "controlDict/startFrom=startTime")
 check(f"at {float(rate):.3g} particle-steps/s: the rate of the case's last run on 1 thread (log.wcsph)" in out,
       f"after a run, the rate is the one its log.wcsph ends with ({float(rate):.3g} particle-steps/s)")

@@ -1,6 +1,7 @@
 """A short wcsph run of the dam break (to 0.1 s, written every 0.025 s): time directories that
 VTK's reader opens with the expected arrays and point counts, a state.h5, a .pvd listing them
-with both parts, the header's fluid height, and the physics of the column's first moments, from
+with both parts, the header's fluid height, the rate line at the log's end (its pairs per second
+against its particle-steps), and the physics of the column's first moments, from
 the case's own numbers (a column L = 1 m wide and H = 2 m high, rho0 = 1000, g = 9.81, c0 = 22):
   - the start is hydrostatic: p = rho0 g (H' - y) to 1 Pa, H' the column's top row plus dx/2;
   - at 0.025 s, before the rarefaction from the released face, travelling at c0, reaches the back
@@ -14,6 +15,7 @@ A pressure of the wrong sign, in the equation of state or in the momentum equati
 within 0.01 s (a particle leaves the domain); a pressure force 20% weak fails the back wall's impulse
 (0.86); a written pressure of the wrong sign fails the hydrostatic start."""
 import os
+import re
 import numpy as np
 from mareaCase import case_dictionary, check, prepare, read_pvd, read_state, read_vtp, region_box, run, time_directories
 
@@ -28,6 +30,19 @@ check(f"fluid height along g H = {58 * 0.0342:.6g} m" in log, "the header's H is
 if not ("GOMP_SPINCOUNT" in os.environ or "OMP_WAIT_POLICY" in os.environ):
     # wcsph set the short spin itself, before libgomp loaded (core/ThreadWaiting.hpp)
     check("waiting GOMP_SPINCOUNT=10000" in log, "the header says how threads wait")
+# The rate line: the pairs the pair loop counted against the particle-steps. Predictor-corrector
+# evaluates the rates twice a step and once at the start, so pairs/s over particle-steps/s is
+# neighbours x fluid x (2 steps + 1) / (steps x all particles); each printed figure has three
+# significant digits, so the two sides agree within 1.5%.
+rate = re.search(r"^(\d+) steps, (\S+) particle-steps/s, (\S+) pairs/s \((\S+) neighbours per fluid particle\)$", log, re.M)
+check(rate is not None, "the log ends with the rate in particle-steps and pairs per second")
+fluid, walls = map(int, re.search(r"^Particles\s*: (\d+) fluid, (\d+) wall", log, re.M).groups())
+steps, per_step, per_pair, neighbours = int(rate[1]), float(rate[2]), float(rate[3]), float(rate[4])
+check(18.0 <= neighbours <= 24.0,
+      f"about the lattice's 20 neighbours within the cubic spline's support of 2.67 dx: {neighbours}")
+expected = neighbours * fluid * (2 * steps + 1) / (steps * (fluid + walls))
+check(abs(per_pair / per_step - expected) <= 0.015 * expected,
+      f"pairs/s / particle-steps/s = {per_pair / per_step:.4g}, neighbours x fluid x evaluations / particle-steps = {expected:.4g}")
 times = time_directories(case)
 check(times == ["0.025", "0.05", "0.075", "0.1"], f"written times 0.025 to 0.1: {times}")
 for t in times:

@@ -39,17 +39,18 @@ struct Options {
     fs::path caseDir = ".";
     std::vector<std::string> sets;
     int threads = 0;
+    bool fixedThreads = false;
     bool parallel = false;
 };
 
 template <int Dim>
-int runCase(const CaseSetup& setup, ParticleFileData file, const std::string& commandLine)
+int runCase(const CaseSetup& setup, ParticleFileData file, const std::string& commandLine, bool followFreeCores)
 {
     const DomainBounds domain{file.domainMin, file.domainMax, file.periodic};
     const StartPoint start = chooseStart(setup);
     ParticleSet<Dim> particles;
     std::optional<StateFileData> state;
-    RunStart from{start.fresh, -1, file.fingerprint, commandLine};
+    RunStart from{start.fresh, -1, file.fingerprint, commandLine, followFreeCores};
     double startTime = 0.0;
     long long step = 0;
     if (start.fresh) {
@@ -117,8 +118,12 @@ int main(int argc, char** argv)
     app.add_option("--case", options.caseDir, "case directory (default: the current one)");
     app.add_option("--set", options.sets, "override a dictionary entry, e.g. -set controlDict/endTime=0.1")
         ->allow_extra_args(false);
-    app.add_option("--threads", options.threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
+    app.add_option("--threads", options.threads,
+                   "the most OpenMP threads the run uses (default: OMP_NUM_THREADS or all cores)")
         ->check(wholeNumberAtLeast(1));
+    app.add_flag("--fixedThreads", options.fixedThreads,
+                 "keep the thread count while other processes keep cores busy (by default the run uses fewer "
+                 "threads then, between 1 and -threads: docs/performance.md)");
     app.add_flag("--parallel", options.parallel,
                  "run on the processes mpirun started, split as system/decomposeParDict says (docs/parallel.md)");
     app.set_version_flag("--version", MAREA_VERSION);
@@ -159,8 +164,9 @@ int main(int argc, char** argv)
                                              setup.decomposition->subdomains));
         }
         const std::string commandLine = commandLineOf(argc, argv);
-        if (file.dimension == 3) return runCase<3>(setup, std::move(file), commandLine);
-        return runCase<2>(setup, std::move(file), commandLine);
+        const bool followFreeCores = !options.fixedThreads;
+        if (file.dimension == 3) return runCase<3>(setup, std::move(file), commandLine, followFreeCores);
+        return runCase<2>(setup, std::move(file), commandLine, followFreeCores);
     } catch (const InputError& e) {
         // Bad input is found alike on every process (they read the same files): the master says it.
         if (processes.isMaster()) std::cerr << "\n--> marea error: " << e.what() << "\n";

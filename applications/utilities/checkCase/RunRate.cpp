@@ -27,13 +27,14 @@ std::optional<RunRate> rateFromLog(const std::filesystem::path& caseDir)
 {
     std::ifstream log(caseDir / "log.wcsph");
     if (!log) return std::nullopt;
-    const std::regex rateLine(R"(^(\d+) steps, (\S+) particle-steps/s\s*$)");
+    const std::regex rateLine(R"(^(\d+) steps, (\S+) particle-steps/s(, .*)?$)");
     const std::regex threadsLine(R"(^Threads\s*: (\d+))");
     std::optional<RunRate> rate;
     std::string threads, line;
     std::smatch m;
     while (std::getline(log, line)) {
-        if (std::regex_search(line, m, threadsLine)) threads = m[1];
+        // The header's count (a line "Threads : 1 from time ..." later says the run used fewer).
+        if (std::regex_search(line, m, threadsLine) && line.find(" from time ") == std::string::npos) threads = m[1];
         if (!std::regex_match(line, m, rateLine)) continue;
         const double value = std::atof(m[2].str().c_str());
         if (std::stoll(m[1]) == 0 || !(value > 0.0)) {

@@ -123,19 +123,24 @@ TEST(ParallelFor, MaxOverBlocksCutsTheRangeIntoBlocksOnceEach)
         for (const std::size_t at : {std::size_t{3}, std::size_t{500}, std::size_t{1002}}) {
             std::mutex guard;
             std::vector<std::pair<std::size_t, std::size_t>> blocks;
-            const double largest = parallelMaxOverBlocks(range, 64, [&](std::size_t begin, std::size_t end) {
+            const BlockSummary summary = parallelSummaryOverBlocks(range, 64, [&](std::size_t begin, std::size_t end) {
                 {
                     const std::lock_guard<std::mutex> lock(guard);
                     blocks.emplace_back(begin, end);
                 }
                 double m = 0.0;
                 for (std::size_t i = begin; i < end; ++i) m = std::max(m, i == at ? 7.25 : valueAt(i));
-                return m;
+                return BlockSummary{m, end - begin};
             });
             std::sort(blocks.begin(), blocks.end());
             EXPECT_EQ(blocks, expectedBlocks) << threads << " threads";
-            EXPECT_EQ(largest, 7.25) << threads << " threads, largest at " << at;
+            EXPECT_EQ(summary.largest, 7.25) << threads << " threads, largest at " << at;
+            EXPECT_EQ(summary.count, 1000u) << threads << " threads: every index counted once";
         }
-        EXPECT_EQ(parallelMaxOverBlocks(IndexRange{5, 5}, 64, [](std::size_t, std::size_t) { return 1.0; }), 0.0);
+        const BlockSummary none = parallelSummaryOverBlocks(IndexRange{5, 5}, 64, [](std::size_t, std::size_t) {
+            return BlockSummary{1.0, 1};
+        });
+        EXPECT_EQ(none.largest, 0.0);
+        EXPECT_EQ(none.count, 0u);
     }
 }

@@ -2,7 +2,8 @@
 //  - every variant this machine runs gives the baseline's rates bit for bit, with every term on
 //    (walls, Monaghan's force, XSPH, Fourtakas' diffusion, conduction, transport velocity);
 //  - the rates equal a plain double loop over all pairs to round-off, also where more candidates
-//    crowd around a particle than one pass of the loop holds (a kernel support of 700 candidates).
+//    crowd around a particle than one pass of the loop holds (a kernel support of 700 candidates),
+//    and the pairs it counts for the log are the pairs within the support.
 #include "PairLoopTesting.hpp"
 #include "ParticleSets.hpp"
 #include "core/InstructionSet.hpp"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <random>
 
@@ -138,6 +140,7 @@ void expectAllPairsSum(const ParticleSet<Dim>& p, const CubicSpline<Dim>& kernel
     const ArtificialViscosity viscosity = viscosityOf<ArtificialViscosity>(model.viscosity);
     const CellList<Dim> cells = cellsAround(p, kernel.radius(), cellsPerRadius);
     const RateFields<Dim> r = ratesOf<ArtificialViscosity>(p, cells, kernel, model);
+    std::uint64_t pairs = 0; // every fluid particle's neighbours within the support
     for (std::size_t i = 0; i < p.fluidCount; ++i) {
         Vector<Dim> a = Vector<Dim>::Zero(), aScale = Vector<Dim>::Zero();
         double divergence = 0.0, divergenceScale = 0.0;
@@ -145,6 +148,7 @@ void expectAllPairsSum(const ParticleSet<Dim>& p, const CubicSpline<Dim>& kernel
             const Vector<Dim> rij = p.position[i] - p.position[j];
             const double r2 = rij.squaredNorm(), distance = std::sqrt(r2);
             if (j == i || distance >= kernel.radius()) continue;
+            ++pairs;
             const Vector<Dim> gradW = kernel.derivative(distance) / distance * rij;
             const Vector<Dim> vij = p.velocity[i] - p.velocity[j];
             const double term = p.mass[j] / p.density[j] * vij.dot(gradW);
@@ -161,6 +165,8 @@ void expectAllPairsSum(const ParticleSet<Dim>& p, const CubicSpline<Dim>& kernel
         EXPECT_NEAR(r.densityRate[i], p.density[i] * divergence, 1e-13 * p.density[i] * divergenceScale + 1e-300)
             << "particle " << i;
     }
+    EXPECT_EQ(r.fluidPairs, pairs) << "the pairs the loop counts for the log";
+    EXPECT_GT(pairs, 10 * p.fluidCount) << "the test's particles have neighbours";
 }
 
 TEST(PairLoopTargets, RatesEqualTheSumOverAllPairs)
