@@ -1,10 +1,11 @@
 #include "core/CoreLoad.hpp"
 
+#include "core/ProcessCpuTime.hpp"
+
 #include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <ctime>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -51,13 +52,6 @@ std::vector<int> affinityCpus()
     return cpus;
 }
 
-double ownCpuSeconds()
-{
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t); // every thread of the process
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 } // namespace
 
 CoreLoad::CoreLoad() : cpus_(affinityCpus())
@@ -70,7 +64,20 @@ CoreLoad::CoreLoad() : cpus_(affinityCpus())
     }
 }
 
-std::optional<CoreLoad::Reading> CoreLoad::read() const
+std::optional<double> othersBusyBetween(const CoreReading& before, const CoreReading& after, double ticksPerSecond,
+                                        int cores)
+{
+    const double allTicks = after.ticks.all - before.ticks.all;
+    // allTicks / cores is the clock time in ticks.
+    const double clockTicks = allTicks / static_cast<double>(cores);
+    if (clockTicks < 20.0) return std::nullopt;
+    const double busyTicks = after.ticks.busy - before.ticks.busy;
+    const double ownTicks = (after.ownCpuSeconds - before.ownCpuSeconds) * ticksPerSecond;
+    // The counters' ticks and the process's nanoseconds round apart, hence the clamp.
+    return std::clamp((busyTicks - ownTicks) / clockTicks, 0.0, static_cast<double>(cores));
+}
+
+std::optional<CoreReading> CoreLoad::read() const
 {
     std::ifstream file("/proc/stat");
     if (!file) return std::nullopt;
@@ -78,7 +85,7 @@ std::optional<CoreLoad::Reading> CoreLoad::read() const
     text << file.rdbuf();
     const auto ticks = coreTicksOf(text.str(), cpus_);
     if (!ticks) return std::nullopt;
-    return Reading{*ticks, ownCpuSeconds()};
+    return CoreReading{*ticks, processCpuSeconds()};
 }
 
 std::optional<double> CoreLoad::othersBusySinceLastReading()
@@ -86,15 +93,9 @@ std::optional<double> CoreLoad::othersBusySinceLastReading()
     if (!usable_) return std::nullopt;
     const auto now = read();
     if (!now) return std::nullopt;
-    const double allTicks = now->ticks.all - last_.ticks.all;
-    // allTicks / cores is the clock time in ticks.
-    const double clockTicks = allTicks / static_cast<double>(cores());
-    if (clockTicks < 20.0) return std::nullopt;
-    const double busyTicks = now->ticks.busy - last_.ticks.busy;
-    const double ownTicks = (now->ownCpuSeconds - last_.ownCpuSeconds) * ticksPerSecond_;
-    last_ = *now;
-    // The counters' ticks and the process's nanoseconds round apart, hence the clamp.
-    return std::clamp((busyTicks - ownTicks) / clockTicks, 0.0, static_cast<double>(cores()));
+    const std::optional<double> others = othersBusyBetween(last_, *now, ticksPerSecond_, cores());
+    if (others) last_ = *now; // else the next reading measures over the longer time
+    return others;
 }
 
 } // namespace marea

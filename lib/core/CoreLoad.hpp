@@ -19,6 +19,18 @@ struct CoreTicks {
 };
 std::optional<CoreTicks> coreTicksOf(const std::string& procStat, const std::vector<int>& cpus);
 
+// The cores' ticks and this process's CPU seconds at one moment.
+struct CoreReading {
+    CoreTicks ticks;
+    double ownCpuSeconds = 0.0;
+};
+
+// The cores other processes kept busy between two readings of `cores` cores: (busy ticks less the
+// process's own) over the clock ticks, clamped to [0, cores]. None under 20 clock ticks (0.2 s at
+// the usual 100 per second), too few to tell.
+std::optional<double> othersBusyBetween(const CoreReading& before, const CoreReading& after, double ticksPerSecond,
+                                        int cores);
+
 class CoreLoad {
 public:
     // The first reading; usable() is false where /proc/stat or the affinity mask cannot be read.
@@ -32,16 +44,12 @@ public:
     std::optional<double> othersBusySinceLastReading();
 
 private:
-    struct Reading {
-        CoreTicks ticks;
-        double ownCpuSeconds = 0.0;
-    };
-    std::optional<Reading> read() const;
+    std::optional<CoreReading> read() const;
 
     std::vector<int> cpus_;
     double ticksPerSecond_ = 100.0;
     bool usable_ = false;
-    Reading last_;
+    CoreReading last_;
 };
 
 } // namespace marea

@@ -37,10 +37,11 @@ ThreadFollower::ThreadFollower(int most) : most_(std::max(most, 1)), choice_(mos
 std::optional<ThreadFollower::Change> ThreadFollower::update(double clockSeconds)
 {
     constexpr double interval = 0.5; // seconds between readings: a switch within a second
+    ++stepsByThreads_[threads()];
     if (!following() || clockSeconds - lastReading_ < interval) return std::nullopt;
+    lastReading_ = clockSeconds; // also when the reading says nothing: /proc/stat is read twice a second at most
     const std::optional<double> others = load_.othersBusySinceLastReading();
     if (!others) return std::nullopt;
-    lastReading_ = clockSeconds;
     const std::optional<int> threads = choice_.next(load_.cores(), *others);
     if (!threads) return std::nullopt;
     omp_set_num_threads(*threads);

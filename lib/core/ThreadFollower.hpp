@@ -8,6 +8,7 @@
 // order of the cells and ids), so a change costs nothing but the time it saves.
 #include "core/CoreLoad.hpp"
 
+#include <map>
 #include <optional>
 
 namespace marea {
@@ -42,9 +43,11 @@ public:
         double othersBusy; // the cores other processes kept busy
         int cores;         // the cores the process may run on
     };
-    // Between steps, at the run's clock time: every half second, a reading and, when the count
-    // changes, omp_set_num_threads and what changed.
+    // After each step, at the run's clock time: counts the step on its thread count; every half
+    // second, a reading and, when the count changes, omp_set_num_threads and what changed.
     std::optional<Change> update(double clockSeconds);
+    // The steps counted by update(), by the thread count they ran on.
+    const std::map<int, long long>& stepsByThreads() const { return stepsByThreads_; }
 
     int threads() const { return choice_.current(); }
     int most() const { return most_; }
@@ -56,6 +59,7 @@ private:
     CoreLoad load_;
     ThreadChoice choice_;
     double lastReading_ = 0.0;
+    std::map<int, long long> stepsByThreads_;
 };
 
 } // namespace marea

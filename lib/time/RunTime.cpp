@@ -1,5 +1,6 @@
 #include "time/RunTime.hpp"
 
+#include "core/ProcessCpuTime.hpp"
 #include "formats/TimeName.hpp"
 #include "formulation/EquationOfStateChoice.hpp"
 #include "functionObjects/FunctionObjects.hpp"
@@ -15,7 +16,6 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
-#include <ctime>
 #include <ostream>
 
 namespace marea {
@@ -29,11 +29,6 @@ std::vector<Override> controlOverrides(const CaseSetup& setup)
 }
 
 } // namespace
-
-double cpuSeconds()
-{
-    return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
-}
 
 template <int Dim>
 RunTime<Dim>::RunTime(const CaseSetup& setup, Simulation<Dim>& simulation, const RunStart& start, std::ostream& log)
@@ -209,7 +204,7 @@ void RunTime<Dim>::report(double dt)
     const double left = done > 0.0 ? clock * (1.0 - done) / done : 0.0;
     fmt::print(log_, "Time = {:.6g}  step {}  deltaT = {:.3e} ({})  {:.1f}%  about {:.0f} s left\n", t,
                simulation_.step(), dt, criterion_, 100.0 * done, left);
-    fmt::print(log_, "    ExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", cpuSeconds(), clock);
+    fmt::print(log_, "    ExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", processCpuSeconds(), clock);
 }
 
 template <int Dim>
@@ -292,14 +287,15 @@ RunSummary RunTime<Dim>::end()
     const double wall = clockSeconds();
     RunSummary summary{t, simulation_.step() - firstStep_, writes_, wall, simulation_.phases()};
     if (stopReason_) fmt::print(log_, "\nStopped at time {:.9g} on {} (the last state is written)\n", t, stopReason_);
-    fmt::print(log_, "\nExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", cpuSeconds(), wall);
+    fmt::print(log_, "\nExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", processCpuSeconds(), wall);
     if (control_.dropLeavingParticles)
         fmt::print(log_, "Dropped {} fluid particles that left the domain\n", simulation_.droppedTotal());
     fmt::print(log_, "{}", simulation_.decompositionSummary(summary.steps));
     printTimeShares(summary);
-    if (stepsOnThreads_.size() > 1) {
+    if (threads_ && threads_->stepsByThreads().size() > 1) {
+        const auto& steps = threads_->stepsByThreads();
         std::vector<std::string> shares;
-        for (auto it = stepsOnThreads_.rbegin(); it != stepsOnThreads_.rend(); ++it)
+        for (auto it = steps.rbegin(); it != steps.rend(); ++it)
             shares.push_back(fmt::format("{} on {}", it->second, it->first));
         fmt::print(log_, "Steps by threads: {} (fewer while other processes held cores)\n", fmt::join(shares, ", "));
     }
@@ -320,13 +316,11 @@ RunSummary RunTime<Dim>::end()
     return summary;
 }
 
-// Counts the step on its thread count, and between steps takes the count the free cores allow
-// (ThreadFollower), with a line in the log when it changes (the master's: each process follows the
-// cores it sees).
+// Between steps, the thread count the free cores allow (ThreadFollower), with a line in the log
+// when it changes (the master's: each process follows the cores it sees).
 template <int Dim>
 void RunTime<Dim>::followFreeCores(double clock)
 {
-    ++stepsOnThreads_[omp_get_max_threads()];
     if (!threads_) return;
     const auto change = threads_->update(clock);
     if (!change) return;

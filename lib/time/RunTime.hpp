@@ -21,7 +21,6 @@
 #include <chrono>
 #include <cstdint>
 #include <iosfwd>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -91,12 +90,11 @@ private:
     long long firstStep_ = 0;
     double lastReport_ = -1.0;
     // Where the clock time went, for the summary at the end (besides Simulation::phases()).
-    double startSeconds_ = 0.0;               // from construction to the first step: header, first rates, initial state
-    PhaseSeconds startPhases_;                // the simulation's phases by then
-    double startCallSeconds_ = 0.0;           // this process's seconds in MPI calls by then
-    double functionSeconds_ = 0.0;            // function objects during the steps
-    std::optional<ThreadFollower> threads_;   // with RunStart::followFreeCores
-    std::map<int, long long> stepsOnThreads_; // steps by the thread count they ran on
+    double startSeconds_ = 0.0;             // from construction to the first step: header, first rates, initial state
+    PhaseSeconds startPhases_;              // the simulation's phases by then
+    double startCallSeconds_ = 0.0;         // this process's seconds in MPI calls by then
+    double functionSeconds_ = 0.0;          // function objects during the steps
+    std::optional<ThreadFollower> threads_; // with RunStart::followFreeCores
 
     const char* criterion_ = "deltaT";
     const char* stopReason_ = nullptr;
@@ -104,8 +102,5 @@ private:
     int writes_ = 0;
     double lastWrittenTime_ = -1.0;
 };
-
-// Seconds of CPU time the process has used, all threads together (OpenFOAM's ExecutionTime).
-double cpuSeconds();
 
 } // namespace marea

@@ -1,6 +1,6 @@
 // The thread count that follows the free cores (core/ThreadFollower.hpp, core/CoreLoad.hpp):
-// the count for a load, the hysteresis of the choice, /proc/stat's ticks per CPU, and a reading
-// of this machine's load that lies within its cores.
+// the count for a load, the hysteresis of the choice, /proc/stat's ticks per CPU, the load of
+// others from two readings, and a reading of this machine's load that lies within its cores.
 #include "core/CoreLoad.hpp"
 #include "core/ThreadFollower.hpp"
 
@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <thread>
 
@@ -62,6 +63,25 @@ TEST(CoreLoad, TicksOfTheCpusOfTheAffinityMask)
     EXPECT_EQ(noSteal->busy, 100);
 }
 
+TEST(CoreLoad, OthersAreTheBusyTicksLessTheProcesssOwnOverTheClock)
+{
+    // Two cores, 100 ticks a second, 1 s between the readings: 200 ticks of the two cores.
+    const CoreReading before{{1000.0, 4000.0}, 3.0};
+    const CoreReading oneHeld{{1150.0, 4200.0}, 3.5};
+    const auto others = othersBusyBetween(before, oneHeld, 100.0, 2);
+    ASSERT_TRUE(others);
+    EXPECT_DOUBLE_EQ(*others, 1.0) << "150 busy ticks, 50 of them this process's 0.5 s";
+    const CoreReading ownOnly{{1100.0, 4200.0}, 4.0};
+    EXPECT_DOUBLE_EQ(*othersBusyBetween(before, ownOnly, 100.0, 2), 0.0) << "all the busy time was its own";
+    const CoreReading roundedApart{{1100.0, 4200.0}, 4.02};
+    EXPECT_DOUBLE_EQ(*othersBusyBetween(before, roundedApart, 100.0, 2), 0.0) << "never below zero";
+    const CoreReading tooSoon{{1010.0, 4030.0}, 3.1};
+    EXPECT_EQ(othersBusyBetween(before, tooSoon, 100.0, 2), std::nullopt) << "15 clock ticks are too few to tell";
+    const CoreReading sixteenCores{{1000.0 + 16 * 100 - 150, 4000.0 + 16 * 100}, 4.5};
+    EXPECT_DOUBLE_EQ(*othersBusyBetween(before, sixteenCores, 100.0, 16), 14.5 - 1.5)
+        << "16 cores for 1 s, 14.5 of them busy, 1.5 this process's";
+}
+
 TEST(CoreLoad, TheLoadOfOthersLiesWithinTheCores)
 {
     CoreLoad load;
@@ -85,6 +105,9 @@ TEST(ThreadFollower, StartsAtTheMostAndReadsTwiceASecond)
         EXPECT_EQ(omp_get_max_threads(), 3);
         EXPECT_EQ(follower.threads(), 3);
         EXPECT_EQ(follower.update(0.25), std::nullopt) << "under half a second since the start: no reading";
+        EXPECT_EQ(follower.update(0.3), std::nullopt);
+        const std::map<int, long long> twoStepsOnThree{{3, 2}};
+        EXPECT_EQ(follower.stepsByThreads(), twoStepsOnThree) << "each update counts the step it follows";
     }
     omp_set_num_threads(before);
 }
