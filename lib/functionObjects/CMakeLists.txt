@@ -8,6 +8,8 @@ target_sources(marea_functionObjects PRIVATE
   ColumnHeight.cpp
   Ellipse.cpp
   FieldStatistics.cpp
+  SteadyState.cpp
+  WindowChange.cpp
   Probes.cpp
   Points.cpp
   ShepardPressure.cpp
@@ -15,5 +17,7 @@ target_sources(marea_functionObjects PRIVATE
   WallPressure.cpp
   WallSurface.cpp
   WallForce.cpp
+  WallSelection.cpp
+  WallPenetration.cpp
 )
 target_link_libraries(marea_functionObjects PUBLIC marea_case marea_particles marea_neighbours marea_sph marea_parallel PRIVATE fmt::fmt)

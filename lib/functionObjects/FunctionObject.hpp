@@ -10,6 +10,7 @@
 #include "particles/ParticleSet.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -75,6 +76,10 @@ public:
     // Writes at this time whatever the write control says: postProcess, on the written times
     // (one process).
     virtual void write(const ParticleSet<Dim>& particles, double time) = 0;
+
+    // Why the run should end now, after this time's execute() (steadyState): the time loop then
+    // stops and writes its last state. Alike on every process, from values combined over them.
+    virtual std::optional<std::string> stopRequest() const { return std::nullopt; }
 
     // End of the run: flush and close.
     virtual void finish() {}

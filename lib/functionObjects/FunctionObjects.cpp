@@ -4,8 +4,10 @@
 #include "functionObjects/Ellipse.hpp"
 #include "functionObjects/FieldStatistics.hpp"
 #include "functionObjects/Probes.hpp"
+#include "functionObjects/SteadyState.hpp"
 #include "functionObjects/SurgeFront.hpp"
 #include "functionObjects/WallForce.hpp"
+#include "functionObjects/WallPenetration.hpp"
 #include "functionObjects/WallPressure.hpp"
 #include "functionObjects/WaterLevel.hpp"
 
@@ -51,8 +53,8 @@ struct FunctionObjectList {
     }
 };
 
-using RegisteredFunctionObjects =
-    FunctionObjectList<SurgeFront, ColumnHeight, Ellipse, FieldStatistics, Probes, WaterLevel, WallPressure, WallForce>;
+using RegisteredFunctionObjects = FunctionObjectList<SurgeFront, ColumnHeight, Ellipse, FieldStatistics, Probes,
+                                                     WaterLevel, WallPressure, WallForce, WallPenetration, SteadyState>;
 
 // OpenFOAM's function objects that have a counterpart here, which OpenFOAM users name out of
 // habit, and what to give the counterpart.
@@ -70,6 +72,8 @@ constexpr OpenFoamName openFoamNames[] = {
     {"fieldMinMax", "fieldStatistics", "mass, kinetic energy, largest speed, density and pressure bounds"},
     {"volFieldValue", "fieldStatistics", "mass, kinetic energy, largest speed, density and pressure bounds"},
     {"interfaceHeight", "waterLevel", "the height of the free surface above points: give 'points: [(x y), ...]'"},
+    {"runTimeControl", "steadyState",
+     "it ends the run when the fluid's kinetic energy has settled: give 'window:' and 'tolerance:'"},
 };
 
 void rejectOpenFoamName(const FunctionObjectSettings& settings)

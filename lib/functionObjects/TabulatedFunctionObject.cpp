@@ -100,6 +100,7 @@ void TabulatedFunctionObject<Dim>::writeSample(const ParticleSet<Dim>& particles
         }
         finalise(values_);
     }
+    follow(time, values_);
     if (!file_.isOpen()) return;
     line_.clear();
     auto out = std::back_inserter(line_);

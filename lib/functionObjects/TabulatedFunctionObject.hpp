@@ -49,6 +49,9 @@ protected:
     virtual std::vector<Reduction> combines() const { return {}; }
     // The values as written, from the combined ones (e.g. the maximum over no particle, -inf, to NaN).
     virtual void finalise(std::vector<double>& /*values*/) const {}
+    // The values of a time as they are about to be written (combined, finalised), for a function
+    // object that follows them in time (steadyState) and fills columns from what it has seen.
+    virtual void follow(double /*time*/, std::vector<double>& /*values*/) {}
 
 private:
     // The interval index of time; due when it is past the last one written (or at the first call).

@@ -1,6 +1,7 @@
 #include "functionObjects/WallForce.hpp"
 
 #include "functionObjects/KernelChoice.hpp"
+#include "functionObjects/WallSelection.hpp"
 #include "functionObjects/WallSurface.hpp"
 
 #include <fmt/format.h>
@@ -14,37 +15,6 @@
 namespace marea {
 
 namespace {
-
-// The index of the wall region named by `region`; an InputError naming the wall regions when it
-// names none, or a fluid region, or one whose placement the particles do not carry.
-std::int32_t wallRegion(const Dictionary& dict, const std::vector<Region>& regions)
-{
-    std::vector<std::string> wallNames;
-    for (const auto& region : regions)
-        if (region.kind == ParticleKind::wall) wallNames.push_back(region.name);
-    const std::string valid = wallNames.empty()
-                                  ? std::string("the case has no wall region")
-                                  : fmt::format("wall regions of the case: {}", fmt::join(wallNames, ", "));
-    if (!dict.has("region"))
-        dict.fail("region", "wallForce needs the wall region whose load it measures",
-                  fmt::format("add region: <name>; {}", valid));
-    const std::string name = dict.getString("region");
-    for (std::size_t r = 0; r < regions.size(); ++r) {
-        if (regions[r].name != name) continue;
-        if (regions[r].kind != ParticleKind::wall)
-            dict.fail("region", fmt::format("'{}' is a fluid region; wallForce measures the load on a wall", name),
-                      valid);
-        if (regions[r].placement == RegionPlacement::unknown)
-            dict.fail("region",
-                      fmt::format("the particles do not say how genParticles placed the wall '{}' (surface or "
-                                  "lattice): constant/particles.h5 was written by an older genParticles",
-                                  name),
-                      "run genParticles again");
-        return static_cast<std::int32_t>(r);
-    }
-    dict.fail("region", fmt::format("the case has no region '{}'", name),
-              wallNames.empty() ? valid : fmt::format("did you mean '{}'? {}", nearestWord(name, wallNames), valid));
-}
 
 // x as a point of 3-D space, for the moments' cross products (z = 0 in 2-D).
 template <int Dim>
@@ -83,7 +53,9 @@ Vector<Dim> viscousWallVelocity(std::size_t w, WallViscousVelocity mode, const P
 template <int Dim>
 WallForce<Dim>::WallForce(const FunctionObjectSettings& settings, const FunctionObjectCase& on)
     : TabulatedFunctionObject<Dim>(settings, ShepardPressure<Dim>::withKeys({"region", "CofR"})), dict_(settings.dict),
-      kernel_(knownKernel(typeName, on.kernel)), region_(wallRegion(settings.dict, on.regions)),
+      kernel_(knownKernel(typeName, on.kernel)),
+      region_(
+          WallSelection(settings.dict, on.regions, "wallForce needs the wall region whose load it measures").index()),
       regionName_(on.regions[static_cast<std::size_t>(region_)].name), pressure_(settings.dict, on),
       mu_(on.rho0 * on.nu), wallVelocity_(on.wallVelocity)
 {

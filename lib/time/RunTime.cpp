@@ -115,7 +115,7 @@ template <int Dim>
 bool RunTime<Dim>::loop()
 {
     if (!started_) start();
-    if (stopReason_) return false;
+    if (!stopReason_.empty()) return false;
     const double t = simulation_.time();
     const double stop = schedule_->stopTime();
     return t < stop - 1e-9 * std::max(stop - startTime_, 1e-300);
@@ -150,6 +150,7 @@ void RunTime<Dim>::step()
     functionSeconds_ += clock - functionsStart;
     followFreeCores(clock);
     const Communicator& processes = simulation_.communicator();
+    stopOnRequestOfFunctions();
     // Decided alike on every process (a clockTime write, a signal, a changed controlDict).
     const bool writeNow = processes.any(schedule_->due(simulation_.time(), simulation_.step(), clock));
     if (writeNow || clock - lastReport_ >= 1.0) {
@@ -255,6 +256,19 @@ void RunTime<Dim>::executeFunctions()
     for (auto& f : functions_) f->execute(f->needsAllParticles() ? all : own, t, simulation_.step(), processes);
 }
 
+// A function object that asks the run to end (steadyState) ends it at this step, on every
+// process: the master's reason, which the others' equal (their values are combined alike).
+template <int Dim>
+void RunTime<Dim>::stopOnRequestOfFunctions()
+{
+    if (functions_.empty()) return; // the same list on every process: none skips the reduction alike
+    std::optional<std::string> request;
+    for (const auto& f : functions_)
+        if (!request) request = f->stopRequest();
+    if (simulation_.communicator().any(master() && request.has_value()) && stopReason_.empty())
+        stopReason_ = request.value_or("a function object's request");
+}
+
 template <int Dim>
 bool RunTime<Dim>::master() const
 {
@@ -286,7 +300,8 @@ RunSummary RunTime<Dim>::end()
         for (auto& f : functions_) f->finish();
     const double wall = clockSeconds();
     RunSummary summary{t, simulation_.step() - firstStep_, writes_, wall, simulation_.phases()};
-    if (stopReason_) fmt::print(log_, "\nStopped at time {:.9g} on {} (the last state is written)\n", t, stopReason_);
+    if (!stopReason_.empty())
+        fmt::print(log_, "\nStopped at time {:.9g} on {} (the last state is written)\n", t, stopReason_);
     fmt::print(log_, "\nExecutionTime = {:.2f} s  ClockTime = {:.0f} s\n", processCpuSeconds(), wall);
     if (control_.dropLeavingParticles)
         fmt::print(log_, "Dropped {} fluid particles that left the domain\n", simulation_.droppedTotal());

@@ -63,6 +63,7 @@ public:
 private:
     void start();
     void executeFunctions();
+    void stopOnRequestOfFunctions();
     bool master() const;
     void write();
     void purge();
@@ -97,7 +98,7 @@ private:
     std::optional<ThreadFollower> threads_; // with RunStart::followFreeCores
 
     const char* criterion_ = "deltaT";
-    const char* stopReason_ = nullptr;
+    std::string stopReason_; // why the run stops before its end time; empty: it does not
     bool writeAtStop_ = true;
     int writes_ = 0;
     double lastWrittenTime_ = -1.0;

@@ -1,5 +1,6 @@
 """Runtime control of a long run: SIGTERM finishes the step, writes the current time and
-ends normally; a change of system/controlDict is picked up (runTimeModifiable); a SIGKILL
+ends normally; a change of system/controlDict is picked up (runTimeModifiable); a steadyState
+function object ends the run and its last state is written; a SIGKILL
 mid-run leaves only complete time directories and latestTime restarts from the newest;
 a run that blows up writes its last good state and exits 2 naming the particle."""
 import os
@@ -7,6 +8,8 @@ import re
 import signal
 import subprocess
 import time
+
+import numpy as np
 from mareaCase import BIN_DIR, check, prepare, read_state, read_vtp, run, time_directories
 
 
@@ -55,6 +58,28 @@ check(process.returncode == 0, "runTimeModifiable: the run ends normally")
 check("system/controlDict changed" in output, "runTimeModifiable: the log says the dictionary was read again")
 check(time_directories(case)[-1] == "2", f"runTimeModifiable: it ends at the new endTime ({time_directories(case)[-1]})")
 
+# steadyState: a function object that asks the run to stop ends it at that step, with its state
+# written. Any change is under a tolerance of 1e9, so the request comes at the first sample that
+# has two windows behind it: the first step at or past t = 2 x 0.02 s (samples fall on the steps).
+case = prepare("tutorials/damBreak", "runControlSteadyState")
+control = f"{case}/system/controlDict"
+with open(control) as f:
+    text = f.read()
+with open(control, "w") as f:
+    f.write(text.replace("functions:\n", "functions:\n  steady: { type: steadyState, window: 0.02, tolerance: 1e9, "
+                                        "writeInterval: 0.005 }\n"))
+run("genParticles", case)
+output = run("wcsph", case)
+stopped = re.search(r"Stopped at time (\S+) on steadyState 'steady': the kinetic energy's mean changed by", output)
+check(stopped is not None and output.rstrip().endswith("End"), "steadyState: the log says it stopped the run")
+stop = float(stopped.group(1))
+check(0.04 - 1e-9 <= stop < 0.041, f"steadyState: at the first sample with two windows ({stop})")
+last = time_directories(case)[-1]
+check(abs(float(last) - stop) < 1e-6, f"steadyState: the last state is written ({last})")
+table = np.loadtxt(f"{case}/postProcessing/steady/0/steady.dat", comments="#")
+check(len(table) == 9 and np.isnan(table[:-1, 3]).all() and np.isfinite(table[-1, 3]),
+      f"steadyState: 9 samples to the stop, the change known at the last alone ({len(table)} samples)")
+
 # SIGKILL at any moment leaves only complete time directories; latestTime restarts.
 case = prepare("tutorials/damBreak", "runControlKill")
 run("genParticles", case)
@@ -85,6 +110,5 @@ check(re.search(r"particle \d+ (left the domain|has a value that is not finite) 
 check("writing the state before it" in output, "blow-up: the last good state is written")
 last = time_directories(case)[-1]
 state = read_state(f"{case}/{last}/state.h5")
-import numpy as np
 check(np.isfinite(state["position"]).all() and np.isfinite(state["density"]).all(),
       f"blow-up: the last good state ({last}) is finite")

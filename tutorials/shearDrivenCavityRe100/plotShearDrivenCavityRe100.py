@@ -15,8 +15,10 @@ The interpolation (Shepard kernel average, the walls carrying the generalised wa
 velocity), the stream function and the vortex centre are those of the shearDrivenCavity
 tutorial's plotShearDrivenCavity.py (read from $MAREA_PROJECT_DIR/tutorials/shearDrivenCavity,
 or the sibling directory). The errors are over Ghia's 15 interior points of each line (the two
-wall points carry the imposed wall velocity): the root-mean-square (L2) and the largest
-difference, relative to U.
+wall points carry the imposed wall velocity), relative to U: the root-mean-square (L2) and the
+largest difference of the interpolated centrelines, and the root-mean-square difference of the
+particles' own velocity there (the mean of the fluid particles within dx of each point, no
+interpolation).
 
 Writes postProcessing/centreline/<t>/{u_vertical,v_horizontal,vortexCentre}.dat (as the
 Re = 1 tutorial), postProcessing/centreline/<t>/ghia.dat (Ghia's points with marea's values)
@@ -51,17 +53,35 @@ GHIA_V = np.array([0.00000, -0.05906, -0.07391, -0.08864, -0.10313, -0.16914, -0
 GHIA_CENTRE = (0.6172, 0.7344)     # x/L, y/L of the primary vortex (psi = -0.103423 U L)
 
 
+def particle_means(state, points):
+    """The mean velocity of the fluid particles within dx of each point (n, 2), no interpolation:
+    what the particles themselves say there; nan where none is that near."""
+    fluid = state["kind"] == 0
+    x, v = state["position"][fluid][:, :2], state["velocity"][fluid][:, :2]
+    out = np.full((len(points), 2), np.nan)
+    for k, p in enumerate(points):
+        near = np.linalg.norm(x - p, axis=1) <= state["dx"]
+        if near.any():
+            out[k] = v[near].mean(axis=0)
+    return out
+
+
 def errors(a):
-    """(L2 u, max u, L2 v, max v) relative to U at Ghia's interior points, marea's values there,
-    and the distance of the vortex centre from Ghia's, in L."""
+    """Against Ghia's interior points, relative to U: the L2 (RMS) and largest differences of the
+    interpolated centrelines (l2u, maxu, l2v, maxv, and u, v there), the RMS of the particles'
+    own mean within dx of each point (rmsu, rmsv, and um, vm), and the distance of the vortex
+    centre from Ghia's, in L."""
     U, L = a["state"]["U"], a["state"]["L"]
     s = a["t"] / L
     u = np.interp(GHIA_Y[1:-1], s, a["u"] / U)
     v = np.interp(GHIA_X[1:-1], s, a["v"] / U)
     du, dv = u - GHIA_U[1:-1], v - GHIA_V[1:-1]
+    um = particle_means(a["state"], np.column_stack([np.full(15, 0.5 * L), GHIA_Y[1:-1] * L]))[:, 0] / U
+    vm = particle_means(a["state"], np.column_stack([GHIA_X[1:-1] * L, np.full(15, 0.5 * L)]))[:, 1] / U
     cx, cy, _ = a["centre"]
     return dict(l2u=np.sqrt(np.mean(du**2)), maxu=np.abs(du).max(), l2v=np.sqrt(np.mean(dv**2)),
-                maxv=np.abs(dv).max(), u=u, v=v,
+                maxv=np.abs(dv).max(), u=u, v=v, um=um, vm=vm,
+                rmsu=np.sqrt(np.mean((um - GHIA_U[1:-1]) ** 2)), rmsv=np.sqrt(np.mean((vm - GHIA_V[1:-1]) ** 2)),
                 centre=np.hypot(cx / L - GHIA_CENTRE[0], cy / L - GHIA_CENTRE[1]))
 
 
@@ -77,14 +97,18 @@ def main():
     out = cavity.write(case, name, a)
     e = errors(a)
     np.savetxt(os.path.join(out, "ghia.dat"),
-               np.column_stack([GHIA_Y[1:-1], GHIA_U[1:-1], e["u"], GHIA_X[1:-1], GHIA_V[1:-1], e["v"]]),
-               header="Ghia, Ghia & Shin (1982, J. Comput. Phys. 48:387), Re = 100, interior points, "
-                      "with marea's values interpolated there\ny/L u/U_Ghia u/U_marea x/L v/U_Ghia v/U_marea")
+               np.column_stack([GHIA_Y[1:-1], GHIA_U[1:-1], e["u"], e["um"], GHIA_X[1:-1], GHIA_V[1:-1], e["v"],
+                                e["vm"]]),
+               header="Ghia, Ghia & Shin (1982, J. Comput. Phys. 48:387), Re = 100, interior points, with marea's "
+                      "values interpolated there and the mean of the fluid particles within dx of them\n"
+                      "y/L u/U_Ghia u/U_marea u/U_particles x/L v/U_Ghia v/U_marea v/U_particles")
     cx, cy, cpsi = a["centre"]
     rmin, rmax = cavity.density_range(s)
     print(f"t = {t_last:g} s, U = {s['U']:g} m/s, dx = {s['dx']:g} m ({round(L / s['dx'])} x {round(L / s['dx'])}):")
     print(f"  u on x = L/2 against Ghia et al. (1982): L2 error {100 * e['l2u']:.2f}% of U, largest {100 * e['maxu']:.2f}%")
     print(f"  v on y = L/2 against Ghia et al. (1982): L2 error {100 * e['l2v']:.2f}% of U, largest {100 * e['maxv']:.2f}%")
+    print(f"  the particles within dx of Ghia's points: RMS of (u - u_Ghia)/U {e['rmsu']:.4f}, "
+          f"of (v - v_Ghia)/U {e['rmsv']:.4f}")
     print(f"  vortex centre ({cx / L:.4f}, {cy / L:.4f}) L, Ghia ({GHIA_CENTRE[0]}, {GHIA_CENTRE[1]}): "
           f"{e['centre']:.4f} L apart; psi_min {cpsi / (s['U'] * L):.5f} U L (Ghia -0.103423)")
     print(f"  fluid density {rmin:.2f} .. {rmax:.2f} kg/m^3")

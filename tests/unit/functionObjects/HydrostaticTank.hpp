@@ -5,6 +5,7 @@
 // pressure rho0 g (H - y); the walls as lib/geometry/WallParticles.cpp places them, lattice
 // rows of cells behind the chosen sides of a box (boxLatticeWalls) or, in 2-D, one row of
 // particles dx/2 apart on the sides (boxWalls, layers 0), each with its unit normal into the box.
+#include "functionObjects/FunctionObject.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <algorithm>
@@ -151,6 +152,16 @@ inline void addSurfaceWall(ParticleSet<2>& p, const std::string& name, const Vec
         n.push_back(entry.second.normalized());
     }
     addWall<2>(p, name, RegionPlacement::surface, x, n, p.density.front() * dp * p.dx);
+}
+
+// The function objects' view of a tank's case: its regions, the cubic spline, gravity down the
+// last axis, the rest pressure 0.
+template <int Dim>
+FunctionObjectCase onTank(const ParticleSet<Dim>& p)
+{
+    std::vector<double> g(Dim, 0.0);
+    g[Dim - 1] = -9.81;
+    return {p.regions, "cubicSpline", g, 0.0};
 }
 
 } // namespace marea::testing

@@ -14,14 +14,6 @@ namespace {
 using V2 = Vector<2>;
 using V3 = Vector<3>;
 
-template <int Dim>
-FunctionObjectCase onTank(const ParticleSet<Dim>& p)
-{
-    std::vector<double> g(Dim, 0.0);
-    g[Dim - 1] = -9.81;
-    return {p.regions, "cubicSpline", g, 0.0};
-}
-
 // Water H = 0.1 m deep and L = 0.2 m wide, dx = 5 mm, in a tank of lattice walls 0.15 m high:
 // the floor, and the two side walls reaching down behind the floor's ends (they fill the
 // corners), as three regions; or one region with all three sides.
