@@ -85,6 +85,33 @@ def errors(a):
                 centre=np.hypot(cx / L - GHIA_CENTRE[0], cy / L - GHIA_CENTRE[1]))
 
 
+def steady_window(case):
+    """The window of the case's steadyState function object, read from the header of its table
+    (postProcessing/<name>/<start>/<name>.dat, '# window: 0.05 s'); None without one."""
+    root = os.path.join(case, "postProcessing")
+    for name in sorted(os.listdir(root)) if os.path.isdir(root) else []:
+        for start in sorted(os.listdir(os.path.join(root, name))):
+            table = os.path.join(root, name, start, name + ".dat")
+            if not os.path.isfile(table):
+                continue
+            with open(table) as f:
+                header = [line for line in f if line.startswith("#")]
+            if "# Type: steadyState\n" in header:
+                return next(float(line.split()[2]) for line in header if line.startswith("# window:"))
+    return None
+
+
+def window_means(case, times, window):
+    """The particles' means at Ghia's points averaged over the writes of the last window (the
+    steady flow's mean, without the particles' noise of one write): (rms u, rms v, writes)."""
+    t_last = times[-1][0]
+    picked = [(t, name) for t, name in times if t >= t_last - window * (1 + 1e-9)]
+    found = [errors(cavity.analyse(case, name)) for _, name in picked]
+    um = np.mean([e["um"] for e in found], axis=0)
+    vm = np.mean([e["vm"] for e in found], axis=0)
+    return (np.sqrt(np.mean((um - GHIA_U[1:-1]) ** 2)), np.sqrt(np.mean((vm - GHIA_V[1:-1]) ** 2)), picked)
+
+
 def main():
     case = sys.argv[1] if len(sys.argv) > 1 else "."
     times = cavity.time_directories(case)
@@ -109,6 +136,11 @@ def main():
     print(f"  v on y = L/2 against Ghia et al. (1982): L2 error {100 * e['l2v']:.2f}% of U, largest {100 * e['maxv']:.2f}%")
     print(f"  the particles within dx of Ghia's points: RMS of (u - u_Ghia)/U {e['rmsu']:.4f}, "
           f"of (v - v_Ghia)/U {e['rmsv']:.4f}")
+    window = steady_window(case)
+    if window is not None and len(times) > 1:
+        rmsu, rmsv, picked = window_means(case, times, window)
+        print(f"  the same, averaged over the {len(picked)} writes of the last {window:g} s (steadyState's window, "
+              f"from t = {picked[0][0]:g} s): RMS u {rmsu:.4f}, v {rmsv:.4f}")
     print(f"  vortex centre ({cx / L:.4f}, {cy / L:.4f}) L, Ghia ({GHIA_CENTRE[0]}, {GHIA_CENTRE[1]}): "
           f"{e['centre']:.4f} L apart; psi_min {cpsi / (s['U'] * L):.5f} U L (Ghia -0.103423)")
     print(f"  fluid density {rmin:.2f} .. {rmax:.2f} kg/m^3")
