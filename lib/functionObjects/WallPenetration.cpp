@@ -1,12 +1,12 @@
 #include "functionObjects/WallPenetration.hpp"
 
-#include "functionObjects/KernelChoice.hpp"
 #include "functionObjects/ParticleSearch.hpp"
 #include "sph/walls/WallSurfaceDistance.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <variant>
+#include <vector>
 
 namespace marea {
 
@@ -19,16 +19,23 @@ bool isLattice(const ParticleSet<Dim>& particles, std::size_t w)
     return r < particles.regions.size() && particles.regions[r].placement == RegionPlacement::lattice;
 }
 
+// The distance from a point at offset o from a cube's centre to the cube (side dx), 0 inside.
+template <int Dim>
+double distanceToCube(const Vector<Dim>& o, double dx)
+{
+    return (o.cwiseAbs() - Vector<Dim>::Constant(0.5 * dx)).cwiseMax(0.0).norm();
+}
+
 } // namespace
 
 template <int Dim>
 WallPenetration<Dim>::WallPenetration(const FunctionObjectSettings& settings, const FunctionObjectCase& on)
-    : TabulatedFunctionObject<Dim>(settings, {"region"}), walls_(settings.dict, on.regions),
-      kernel_(knownKernel(typeName, on.kernel))
+    : TabulatedFunctionObject<Dim>(settings, {"region"}), walls_(settings.dict, on.regions)
 {
     this->describe("region", walls_.describe());
-    this->describe("depth", "behind the wall surface, from the nearest wall particle within 2 dx: d_b - (x - x_b) . "
-                            "n_b (d_b: lattice rows (k - 1/2) dx, surface walls 0)");
+    this->describe("depth", "behind the wall surface: lattice walls, the shortest way out of their cells along the "
+                            "axes (outside, minus the distance to the nearest cell); surface walls, -(x - x_b) . n_b "
+                            "of the nearest");
     this->addColumn("behindSurface", "-");
     this->addColumn("beyondFirstRow", "-");
     this->addColumn("maxDepth", "m");
@@ -36,48 +43,55 @@ WallPenetration<Dim>::WallPenetration(const FunctionObjectSettings& settings, co
 }
 
 template <int Dim>
-double WallPenetration<Dim>::surfaceDistanceOf(const ParticleSet<Dim>& particles, std::size_t w)
-{
-    if (!isLattice(particles, w)) return 0.0;
-    auto found = surfaceDistance_.find(particles.id[w]);
-    if (found != surfaceDistance_.end()) return found->second;
-    // The kernel's radius, as mDBC measures them.
-    const double radius =
-        std::visit([](const auto& kernel) { return kernel.radius(); }, makeKernel<Dim>(kernel_, particles.h));
-    const std::vector<double> measured = WallSurfaceDistances::measured(particles, radius);
-    surfaceDistance_.clear();
-    for (std::size_t j = particles.walls().begin; j < particles.walls().end; ++j)
-        surfaceDistance_[particles.id[j]] = measured[j - particles.walls().begin];
-    return surfaceDistance_.at(particles.id[w]);
-}
-
-template <int Dim>
 void WallPenetration<Dim>::sample(const ParticleSet<Dim>& particles, std::vector<double>& values)
 {
     constexpr double none = std::numeric_limits<double>::quiet_NaN();
+    constexpr double infinity = std::numeric_limits<double>::infinity();
     const double dx = particles.dx;
+    // The cells a ray out of the walls may cross lie within the search radius.
+    const double radius = 3.0 * dx;
+    const double reach = radius - 0.5 * std::sqrt(static_cast<double>(Dim)) * dx;
     ParticleSearch<Dim> search;
-    search.build(particles, 2.0 * dx);
+    search.build(particles, radius);
     long long behind = 0, beyond = 0;
-    double deepest = -std::numeric_limits<double>::infinity();
+    double deepest = -infinity;
     std::int64_t deepestId = -1;
+    std::vector<Vector<Dim>> cells; // the lattice walls' cells about x, as offsets x_b - x
     for (std::size_t i = particles.fluid().begin; i < particles.fluid().end; ++i) {
-        std::size_t nearest = particles.size();
-        double nearestR = std::numeric_limits<double>::infinity();
-        search.forEachNeighbour(particles.position[i], [&](std::size_t j, const Vector<Dim>&, double r) {
-            // The lower id between equally near ones: the same answer for any particle order.
+        cells.clear();
+        double outside = infinity; // the distance to the nearest lattice cell
+        double surfaceDepth = -infinity, nearestSurface = infinity;
+        search.forEachNeighbour(particles.position[i], [&](std::size_t j, const Vector<Dim>& xij, double r) {
             if (!walls_.contains(particles, j)) return;
-            if (r < nearestR || (r == nearestR && particles.id[j] < particles.id[nearest])) {
-                nearest = j;
-                nearestR = r;
+            if (isLattice(particles, j)) {
+                cells.push_back(-xij);
+                outside = std::min(outside, distanceToCube<Dim>(xij, dx));
+            } else if (r < nearestSurface && r < 2.0 * dx && particles.normal[j].squaredNorm() > 0.0) {
+                nearestSurface = r;
+                surfaceDepth = -xij.dot(particles.normal[j]);
             }
         });
-        if (nearest == particles.size()) continue;
-        const Vector<Dim>& n = particles.normal[nearest];
-        if (n.squaredNorm() == 0.0) continue; // a wall particle without a surface
-        const double surface = surfaceDistanceOf(particles, nearest);
-        const double depth = surface - (particles.position[i] - particles.position[nearest]).dot(n);
-        const double firstRow = isLattice(particles, nearest) ? 0.5 * dx : 0.0;
+        double depth = -infinity;
+        bool lattice = false;
+        if (!cells.empty() && outside <= 2.0 * dx) {
+            lattice = true;
+            depth = -outside;
+            if (outside == 0.0) { // inside a cell: the shortest way out along the lattice's axes
+                depth = reach;
+                const auto axes = surfaceDistance::Axes<Dim>::Identity();
+                for (int a = 0; a < Dim; ++a)
+                    for (const double sign : {-1.0, 1.0}) {
+                        const Vector<Dim> direction = sign * Vector<Dim>::Unit(a);
+                        depth = std::min(depth, surfaceDistance::distanceAlong<Dim>(direction, cells, axes, dx, reach));
+                    }
+            }
+        }
+        if (surfaceDepth > depth) {
+            depth = surfaceDepth;
+            lattice = false;
+        }
+        if (depth == -infinity) continue; // no wall near
+        const double firstRow = lattice ? 0.5 * dx : 0.0;
         if (depth > 0.0) ++behind;
         if (depth > firstRow + 0.5 * dx) ++beyond;
         if (depth > deepest || (depth == deepest && particles.id[i] < deepestId)) {

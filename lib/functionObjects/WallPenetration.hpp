@@ -1,23 +1,23 @@
 #pragma once
-// wallPenetration: how far fluid has gone into the walls. For each fluid particle, its nearest
-// wall particle b of the selected walls within 2 dx gives the depth behind the wall surface
-//   depth = d_b - (x - x_b) . n_b,
-// n_b the wall particle's unit normal into the fluid and d_b how far it lies behind the surface
-// along n_b: for lattice walls (genParticles' rows) the distance mDBC mirrors about
-// (sph/walls/WallSurfaceDistance.hpp: (k - 1/2) dx for row k of a box side), for walls placed on
-// the surface 0. Fluid resting on lattice walls has depth -dx/2, the centre of its cell; depth 0
-// is the wall surface, dx/2 the first row of lattice walls, dx half a spacing beyond it.
-// Keys: region (one wall region; default all walls). Columns: behindSurface (particles with
-// depth > 0), beyondFirstRow (depth > dx/2 + d_first, d_first the first row's depth: dx/2 for
-// lattice walls, 0 on the surface; the fluid that crossed a row of wall particles), maxDepth
-// [m] (the largest depth; nan with no fluid within 2 dx of the walls) and deepestId (the id of
-// that particle, to find it in ParaView).
+// wallPenetration: how far fluid has gone into the walls, as the depth of each fluid particle
+// behind the wall surface (positive behind it, negative in front).
+//  - lattice walls (genParticles' rows): each wall particle stands for its lattice cell, a cube
+//    of side dx (sph/walls/WallSurfaceDistance.hpp), and the surface is where the cells end. A
+//    particle inside a cell is as deep as the shortest way out of the cells along the lattice's
+//    axes (the rays of surfaceDistance::distanceAlong, up to 3 dx less half a cell's diagonal);
+//    one outside them at minus its distance to the nearest cell (fluid at rest on the walls: -dx/2).
+//  - surface walls (the particles on the surface): -(x - x_b) . n_b of the nearest within 2 dx.
+// The lattice's axes are taken as x, y, z: walls turned by a rotation of motionProperties are
+// measured as if they were not turned. Keys: region (one wall region; default all walls).
+// Columns: behindSurface (particles with depth > 0), beyondFirstRow (more than dx/2 beyond the
+// walls' first row: depth > dx for lattice walls, whose first row is dx/2 behind the surface,
+// dx/2 for surface walls), maxDepth [m] (the largest depth; nan with no fluid near a wall) and
+// deepestId (the id of that particle, to find it in ParaView).
 #include "functionObjects/TabulatedFunctionObject.hpp"
 #include "functionObjects/WallSelection.hpp"
 
 #include <cstdint>
-#include <string>
-#include <unordered_map>
+#include <vector>
 
 namespace marea {
 
@@ -30,13 +30,8 @@ public:
 
 private:
     void sample(const ParticleSet<Dim>& particles, std::vector<double>& values) override;
-    // d_b of every wall particle, by id: measured at the first sample (the walls move rigidly, so
-    // it does not change), again when a wall id is new.
-    double surfaceDistanceOf(const ParticleSet<Dim>& particles, std::size_t w);
 
     WallSelection walls_;
-    std::string kernel_;
-    std::unordered_map<std::int64_t, double> surfaceDistance_;
 };
 
 } // namespace marea

@@ -81,6 +81,33 @@ TEST(WallPenetration, ThreeDimensionsAndOneRegion)
     EXPECT_EQ(sides[0], 0.0) << "the sides alone: the droplet went through the floor";
 }
 
+TEST(WallPenetration, TheShortestWayOutOfABoxOnTheFloor)
+{
+    // A box of lattice cells standing on the floor, [0.1, 0.12] x [0, 0.015] (4 x 3 cells): its
+    // bottom row's normals point down into the floor, the floor's beneath it up into the box, as
+    // genParticles makes them. A droplet 0.1 dx inside the box's right face, at its foot, is
+    // 0.1 dx deep (the floor beneath is no way out), one 0.3 dx under its top and 1.5 dx from
+    // its left face 0.3 dx deep.
+    const double dx = 0.005;
+    auto p = particlesAt<2>({V2(0.12 - 0.1 * dx, 0.6 * dx), V2(0.1 + 1.5 * dx, 0.015 - 0.3 * dx)});
+    p.dx = dx;
+    p.h = 1.333 * dx;
+    addLatticeWall<2>(p, "floor", V2(0, 0), V2(0.2, 0.15), {false, false, true, false});
+    std::vector<V2> x, n;
+    for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 4; ++i) {
+            x.push_back(V2(0.1 + (i + 0.5) * dx, (j + 0.5) * dx));
+            n.push_back(j == 0 ? V2(0, -1) : i == 3 ? V2(1, 0) : i == 0 ? V2(-1, 0) : V2(0, 1));
+        }
+    addWall<2>(p, "box", RegionPlacement::lattice, x, n, p.mass.front());
+    const auto v = sampleOnce<2>(entry, p, onTank(p));
+    ASSERT_EQ(v.size(), 4u);
+    EXPECT_EQ(v[0], 2.0);
+    EXPECT_EQ(v[1], 0.0);
+    EXPECT_NEAR(v[2], 0.3 * dx, 1e-12) << "the second droplet: up, not 1.5 dx to the left";
+    EXPECT_EQ(v[3], 1.0) << "its id";
+}
+
 TEST(WallPenetration, TheRegionIsAWallRegion)
 {
     const Water w;
