@@ -61,13 +61,17 @@ void WallPenetration<Dim>::sample(const ParticleSet<Dim>& particles, std::vector
         cells.clear();
         double outside = infinity; // the distance to the nearest lattice cell
         double surfaceDepth = -infinity, nearestSurface = infinity;
+        std::int64_t nearestId = -1;
         search.forEachNeighbour(particles.position[i], [&](std::size_t j, const Vector<Dim>& xij, double r) {
             if (!walls_.contains(particles, j)) return;
             if (isLattice(particles, j)) {
                 cells.push_back(-xij);
                 outside = std::min(outside, distanceToCube<Dim>(xij, dx));
-            } else if (r < nearestSurface && r < 2.0 * dx && particles.normal[j].squaredNorm() > 0.0) {
+            } else if (r < 2.0 * dx && particles.normal[j].squaredNorm() > 0.0 &&
+                       (r < nearestSurface || (r == nearestSurface && particles.id[j] < nearestId))) {
+                // Between equally near ones the lower id: the same for any order of the particles.
                 nearestSurface = r;
+                nearestId = particles.id[j];
                 surfaceDepth = -xij.dot(particles.normal[j]);
             }
         });
