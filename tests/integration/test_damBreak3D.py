@@ -13,7 +13,8 @@ impact on the box, against the experiment's record that the tutorial carries (kl
     target, here over 0-1 s (measured 3.6% and 1.7%; the tutorial's run gives 0-6 s);
 and at every write time no fluid particle through the tank's walls, none dropped, the particles
 and masses those of constant/particles.h5 (the few that get into a wall's layers at the impacts
-are counted, not checked: see below). The peaks are printed, not
+are counted, not checked: see below), and the wallPenetration function object's count of the
+fluid behind the walls' surface at each write time that of the state's particles in a wall cell. The peaks are printed, not
 checked: at this spacing P1 (21 mm above the floor) lies within the first particle layer."""
 import os
 import sys
@@ -82,5 +83,27 @@ for name in time_directories(case):
     most_in_rows = max(most_in_rows, int(in_rows.sum()))
 check(len(time_directories(case)) == round(END / 0.1),
       f"no fluid particle through the tank's walls at all {len(time_directories(case))} write times")
+
+# The tutorial's wallPenetration counts the fluid behind the walls' surface, inside their lattice
+# cells (cubes of side dx about each wall particle): at every write time its count is the one
+# found here from the state, particle by particle.
+penetration = np.loadtxt(f"{case}/postProcessing/penetration/0/penetration.dat", comments="#", ndmin=2)
+dx = walls["dx"]
+deepest_counted = 0
+for name in time_directories(case):
+    s = read_state(f"{case}/{name}/state.h5")
+    x, wall_x = s["position"][s["kind"] == 0], s["position"][s["kind"] == 1]
+    # Only those within a cell of the tank's inner faces or of the box can be in a wall cell.
+    near = (np.any(x < tank_low + dx, axis=1) | np.any(x[:, :2] > tank_high[:2] - dx, axis=1)
+            | np.all((x > box_low - dx) & (x < box_high + dx), axis=1))
+    inside = sum(bool((np.abs(wall_x - xi).max(axis=1) < 0.5 * dx).any()) for xi in x[near])
+    row = penetration[np.abs(penetration[:, 0] - float(name)) < 1e-9]
+    check(len(row) == 1 and row[0, 1] == inside,
+          f"t = {name}: wallPenetration counts {int(row[0, 1]) if len(row) else 'no line'} fluid particles behind the "
+          f"walls' surface, {inside} inside a wall cell here")
+    deepest_counted = max(deepest_counted, inside)
+print(f"wallPenetration over every 5 ms: at most {int(penetration[:, 1].max())} behind the surface, "
+      f"{int(penetration[:, 2].max())} more than dx/2 beyond a first row, the deepest "
+      f"{np.nanmax(penetration[:, 3]) / dx:.2f} dx")
 print(f"not checked: at most {most_in_rows} fluid particles past a wall's first row (in the tank's or the box's layers)")
 check_particles_conserved(case)
