@@ -2,8 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace marea {
 
@@ -24,7 +31,7 @@ SteadyState<Dim>::SteadyState(const FunctionObjectSettings& settings, const Func
     this->describe("window", fmt::format("{:g} s", window_));
     this->describe("timeScale", fmt::format("{:g} s", timeScale_));
     this->describe("tolerance", fmt::format("{:g}", tolerance_));
-    this->addColumn("kineticEnergy", perDepth(Dim, "J"));
+    this->addColumn("kineticEnergy", perDepth(Dim, "J"), true); // exact: a restart reads it back
     this->addColumn("windowMean", perDepth(Dim, "J"));
     this->addColumn("relativeChange", "-");
 }
@@ -46,10 +53,66 @@ std::vector<Reduction> SteadyState<Dim>::combines() const
 }
 
 template <int Dim>
+void SteadyState<Dim>::opened(const std::filesystem::path& directory)
+{
+    directory_ = directory;
+}
+
+namespace {
+
+// The (time, first column) rows of a table of a function object, in its order.
+std::vector<std::pair<double, double>> tableRows(const std::filesystem::path& file)
+{
+    std::vector<std::pair<double, double>> rows;
+    std::ifstream in(file);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream words(line);
+        double time = 0.0, value = 0.0;
+        if (words >> time >> value) rows.emplace_back(time, value);
+    }
+    return rows;
+}
+
+} // namespace
+
+template <int Dim>
+bool SteadyState<Dim>::restoreEarlierSamples(double startTime)
+{
+    if (directory_.empty()) return true;
+    const std::filesystem::path all = directory_.parent_path();
+    // The earlier runs' tables, in the order of their first time (their start).
+    std::vector<std::vector<std::pair<double, double>>> tables;
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(all, error)) {
+        if (!entry.is_directory() || entry.path().filename() == directory_.filename()) continue;
+        auto rows = tableRows(entry.path() / (this->name() + ".dat"));
+        if (!rows.empty() && rows.front().first < startTime) tables.push_back(std::move(rows));
+    }
+    std::sort(tables.begin(), tables.end(),
+              [](const auto& a, const auto& b) { return a.front().first < b.front().first; });
+    // A later run's rows replace an earlier one's from its start on (it restarted from there).
+    std::map<double, double> samples;
+    for (const auto& rows : tables) {
+        samples.erase(samples.lower_bound(rows.front().first), samples.end());
+        for (const auto& [time, value] : rows)
+            if (time <= startTime) samples[time] = value;
+    }
+    for (const auto& [time, value] : samples) change_.add(time, value);
+    return samples.empty() || samples.count(startTime) > 0;
+}
+
+template <int Dim>
 void SteadyState<Dim>::follow(double time, std::vector<double>& values)
 {
     constexpr double none = std::numeric_limits<double>::quiet_NaN();
-    change_.add(time, values[0]);
+    const bool takeThis = !first_ || restoreEarlierSamples(time);
+    first_ = false;
+    if (takeThis)
+        change_.add(time, values[0]);
+    else
+        values[0] = none; // not a sample of the uninterrupted run: a later restart leaves it out too
     const std::optional<double> mean = change_.lastMean();
     const std::optional<double> change = change_.relativeChange();
     values[1] = mean.value_or(none);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 
@@ -27,9 +28,9 @@ void TabulatedFunctionObject<Dim>::describe(const std::string& key, const std::s
 }
 
 template <int Dim>
-void TabulatedFunctionObject<Dim>::addColumn(std::string name, std::string unit)
+void TabulatedFunctionObject<Dim>::addColumn(std::string name, std::string unit, bool exact)
 {
-    columns_.push_back({std::move(name), std::move(unit)});
+    columns_.push_back({std::move(name), std::move(unit), exact});
 }
 
 template <int Dim>
@@ -46,6 +47,7 @@ void TabulatedFunctionObject<Dim>::open(const std::filesystem::path& directory)
     for (const auto& column : columns_) names += "\t" + column.name;
     file_.writeLine(names);
     values_.assign(columns_.size(), std::nan(""));
+    opened(directory);
 }
 
 template <int Dim>
@@ -104,8 +106,18 @@ void TabulatedFunctionObject<Dim>::writeSample(const ParticleSet<Dim>& particles
     if (!file_.isOpen()) return;
     line_.clear();
     auto out = std::back_inserter(line_);
-    fmt::format_to(out, "{:.10g}", time);
-    for (const double v : values_) fmt::format_to(out, "\t{:.10g}", v);
+    // With an exact column the time is exact too: what reads the rows back meets the same times.
+    const bool exact = std::any_of(columns_.begin(), columns_.end(), [](const TableColumn& c) { return c.exact; });
+    if (exact)
+        fmt::format_to(out, "{}", time);
+    else
+        fmt::format_to(out, "{:.10g}", time);
+    for (std::size_t c = 0; c < values_.size(); ++c) {
+        if (columns_[c].exact)
+            fmt::format_to(out, "\t{}", values_[c]);
+        else
+            fmt::format_to(out, "\t{:.10g}", values_[c]);
+    }
     file_.writeLine(line_);
 }
 

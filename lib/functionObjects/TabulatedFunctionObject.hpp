@@ -15,6 +15,7 @@ namespace marea {
 struct TableColumn {
     std::string name; // one word: the header's last line is split on whitespace
     std::string unit;
+    bool exact = false; // written with the digits that read back to the same double, not 10
 };
 
 template <int Dim>
@@ -37,7 +38,7 @@ protected:
 
     // A "# key: value" line of the header, so the file says how it was made.
     void describe(const std::string& key, const std::string& value);
-    void addColumn(std::string name, std::string unit);
+    void addColumn(std::string name, std::string unit, bool exact = false);
 
     // One value per column after time, in the order of addColumn; NaN where there is none.
     virtual void sample(const ParticleSet<Dim>& particles, std::vector<double>& values) = 0;
@@ -52,6 +53,9 @@ protected:
     // The values of a time as they are about to be written (combined, finalised), for a function
     // object that follows them in time (steadyState) and fills columns from what it has seen.
     virtual void follow(double /*time*/, std::vector<double>& /*values*/) {}
+    // After open(directory) has written the header: for a function object that carries on what
+    // it followed before a restart (steadyState reads its earlier tables beside directory).
+    virtual void opened(const std::filesystem::path& /*directory*/) {}
 
 private:
     // The interval index of time; due when it is past the last one written (or at the first call).

@@ -1,10 +1,11 @@
 """Runtime control of a long run: SIGTERM finishes the step, writes the current time and
 ends normally; a change of system/controlDict is picked up (runTimeModifiable); a steadyState
-function object ends the run and its last state is written; a SIGKILL
+function object ends the run and its last state is written, at the same step after a restart; a SIGKILL
 mid-run leaves only complete time directories and latestTime restarts from the newest;
 a run that blows up writes its last good state and exits 2 naming the particle."""
 import os
 import re
+import shutil
 import signal
 import subprocess
 import time
@@ -79,6 +80,26 @@ check(abs(float(last) - stop) < 1e-6, f"steadyState: the last state is written (
 table = np.loadtxt(f"{case}/postProcessing/steady/0/steady.dat", comments="#")
 check(len(table) == 9 and np.isnan(table[:-1, 3]).all() and np.isfinite(table[-1, 3]),
       f"steadyState: 9 samples to the stop, the change known at the last alone ({len(table)} samples)")
+
+# A run stopped at 0.02 s and restarted carries on steadyState's windows from its table: it stops
+# at the uninterrupted run's step, in its state. Both write every 0.01 s, so that both land on
+# 0.02 s (a stop at endTime shortens the last step to land there).
+runs = []
+for name in ("runControlSteadyStraight", "runControlSteadyRestart"):
+    runs.append(prepare("tutorials/damBreak", name))
+    shutil.copy(control, f"{runs[-1]}/system/controlDict")
+    run("genParticles", runs[-1])
+straight_log = run("wcsph", runs[0], "-set", "controlDict/writeInterval=0.01")
+run("wcsph", runs[1], "-set", "controlDict/writeInterval=0.01", "-set", "controlDict/endTime=0.02")
+restart_log = run("wcsph", runs[1], "-set", "controlDict/writeInterval=0.01")
+stops = [re.search(r"Stopped at time (\S+) on steadyState", log) for log in (straight_log, restart_log)]
+check("Restarting from" in restart_log and None not in stops and stops[0].group(1) == stops[1].group(1),
+      f"steadyState: the restarted run stops at the uninterrupted run's time "
+      f"({[m.group(1) if m else None for m in stops]})")
+ends = [read_state(f"{c}/{time_directories(c)[-1]}/state.h5") for c in runs]
+order = [np.argsort(e["id"]) for e in ends]  # the arrays' order may differ (reordering), the ids not
+check(all(np.array_equal(ends[0][k][order[0]], ends[1][k][order[1]]) for k in ("position", "velocity", "density")),
+      "steadyState: the restarted run's last state is the uninterrupted run's, bit for bit")
 
 # SIGKILL at any moment leaves only complete time directories; latestTime restarts.
 case = prepare("tutorials/damBreak", "runControlKill")

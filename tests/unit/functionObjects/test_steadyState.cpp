@@ -123,6 +123,50 @@ TEST(SteadyState, StopsWhenTheEnergysChangeFallsUnderTheTolerance)
     EXPECT_NE(reason->find("steadyState 'steady'"), std::string::npos) << *reason;
 }
 
+// Steps of 3 ms, samples every 10 ms (at the first step past each multiple), the energy of a
+// slowing fluid; a run from 0 to the end against one stopped at step `restart` and restarted
+// there (twice: once where the first run had a sample, once where it had none).
+std::vector<std::vector<double>> steadyRows(const std::filesystem::path& caseDir, int from, int to,
+                                            const std::string& startName)
+{
+    auto p = particlesAt<2>({V2(0, 0), V2(1, 0)});
+    const auto settings = functionsOf("  steady: { type: steadyState, window: 0.1, tolerance: 1e-12, "
+                                      "writeInterval: 0.01 }\n");
+    auto objects =
+        makeFunctionObjects<2>(settings, caseDir, startName, FunctionObjectCase{p.regions, "cubicSpline", {}, 0.0});
+    for (int k = from; k <= to; ++k) {
+        const double t = 0.003 * k;
+        p.velocity.assign(2, V2(std::exp(-t) * (1.0 + 0.1 * std::sin(40.0 * t)), 0.0));
+        objects[0]->execute(p, t, k);
+    }
+    objects[0]->finish();
+    return readDat(caseDir / "postProcessing/steady" / startName / "steady.dat").rows;
+}
+
+TEST(SteadyState, ARestartCarriesOnTheWindowsExactly)
+{
+    TempCase uninterrupted;
+    const auto whole = steadyRows(uninterrupted.path(), 0, 150, "0");
+    ASSERT_GT(whole.size(), 40u);
+    for (const int restart : {70, 71}) { // t = 0.21, sampled by the first run; t = 0.213, not
+        TempCase restarted;
+        steadyRows(restarted.path(), 0, restart, "0");
+        const auto carried = steadyRows(restarted.path(), restart, 150, "restart");
+        ASSERT_FALSE(carried.empty());
+        EXPECT_EQ(std::isnan(carried.front()[1]), restart == 71)
+            << "a start the first run did not sample is no sample of the windows";
+        std::size_t compared = 0;
+        for (const auto& row : carried)
+            for (const auto& same : whole)
+                if (same[0] == row[0] && !std::isnan(row[1])) {
+                    EXPECT_EQ(row, same) << "restart at step " << restart << ", t = " << row[0];
+                    ++compared;
+                }
+        EXPECT_EQ(compared, carried.size() - (restart == 71 ? 1 : 0))
+            << "every sample after the restart is one of the uninterrupted run's";
+    }
+}
+
 TEST(SteadyState, RefusesTooFewSamplesPerWindowAndMissingKeys)
 {
     const std::vector<Region> regions = waterAndTank();
