@@ -60,9 +60,9 @@ def refused(args, path, pattern, what):
 
 
 # -add: an absent entry, and a whole function object, written at the end of their dictionaries.
+before = text("system/controlDict")
 run("mareaDictionary", case, "-entry", "maxDeltaT", "-add", "0.01", "system/controlDict")
-check(text("system/controlDict").endswith("    maxHeight: 0.1             # m above the floor: a splash ahead "
-                                          "of the surge does not count\nmaxDeltaT: 0.01\n"),
+check(before.endswith("\n") and text("system/controlDict") == before + "maxDeltaT: 0.01\n",
       "-add writes an absent entry after the file's last one")
 run("mareaDictionary", case, "-entry", "functions/probe", "-add", "{type: probes, points: [(0.5 0.5)], fields: [p]}",
     "system/controlDict")
